@@ -1,0 +1,19 @@
+# One static library per component folder; every .cpp in the folder belongs to it.
+function(blocksph_component name)
+    cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+    add_library(blocksph_${name} STATIC ${sources})
+    target_include_directories(blocksph_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(blocksph_${name} PUBLIC ${ARG_DEPENDS} PRIVATE blocksph_warnings)
+endfunction()
+
+blocksph_component(common DEPENDS Eigen3::Eigen OpenMP::OpenMP_CXX)
+blocksph_component(casedef DEPENDS blocksph_common tinyxml2::tinyxml2)
+blocksph_component(io DEPENDS blocksph_common blocksph_casedef tinyxml2::tinyxml2)
+blocksph_component(rigid DEPENDS blocksph_common)
+blocksph_component(gencase DEPENDS blocksph_common blocksph_casedef)
+
+add_executable(gencase apps/gencase_main.cpp)
+target_link_libraries(gencase PRIVATE blocksph_gencase blocksph_io blocksph_rigid blocksph_casedef
+                                      blocksph_warnings)
+set_target_properties(gencase PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

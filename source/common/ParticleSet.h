@@ -1,0 +1,45 @@
+#pragma once
+// The particle arrays that gencase produces and the solver starts from (structure of arrays).
+// Order and ids follow DualSPHysics (notes §7.1): fixed, moving, floating, fluid; within a type by
+// mk, within an mk in generation order; id = index at generation.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/Vec.h"
+
+namespace blocksph {
+
+/// Particle type codes as written to files (VTK "Type" array), DualSPHysics's convention.
+enum class ParticleType : std::uint8_t { Fixed = 0, Moving = 1, Floating = 2, Fluid = 3 };
+const char* toString(ParticleType t);
+
+/// A boundary particle's surface normal is undefined (zero vector) for fluid particles and for
+/// boundary particles deep inside a solid where no surface is within reach.
+struct ParticleSet {
+    std::vector<std::uint32_t> id;
+    std::vector<ParticleType> type;
+    std::vector<std::uint16_t> mk;  ///< global mk (DualSPHysics: mkfluid+1, mkbound+fluidcount+2)
+    std::vector<Vec3> pos;          ///< m
+    std::vector<Vec3f> vel;         ///< m/s
+    std::vector<float> rhop;        ///< kg/m^3
+    std::vector<float> mass;        ///< kg (2D: kg per metre of width)
+    std::vector<Vec3f> normalGeometric;  ///< unit outward surface normal from the generating shape
+    std::vector<Vec3f> normalEstimated;  ///< unit normal estimated from neighbour positions
+
+    std::size_t size() const { return pos.size(); }
+    void resize(std::size_t n);
+    void reserve(std::size_t n);
+};
+
+/// One contiguous run of particles with the same mk (ParticleSet is sorted so that each mk is
+/// one block). Used by the resolved case and the particle file header.
+struct MkBlock {
+    ParticleType type = ParticleType::Fixed;
+    int mkLocal = 0;   ///< mkbound (boundaries) or mkfluid (fluid), as written in the XML
+    int mk = 0;        ///< global mk
+    std::uint32_t begin = 0;
+    std::uint32_t count = 0;
+};
+
+}  // namespace blocksph

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs BlockSPH's build and tool dependencies from Debian's packages.
+# Idempotent: prints nothing and exits 0 when everything is already present.
+set -euo pipefail
+
+packages=(
+    cmake g++ make
+    libeigen3-dev libtinyxml2-dev libgtest-dev libgmock-dev libbenchmark-dev
+    python3-numpy python3-matplotlib python3-vtk9
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+        missing+=("$p")
+    fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install_deps: installing ${missing[*]}"
+sudo_cmd=""
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo_cmd apt-get update -qq
+$sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install_deps: done"
