@@ -11,7 +11,7 @@ blocksph_component(common DEPENDS Eigen3::Eigen OpenMP::OpenMP_CXX)
 blocksph_component(casedef DEPENDS blocksph_common tinyxml2::tinyxml2)
 blocksph_component(io DEPENDS blocksph_common blocksph_casedef tinyxml2::tinyxml2)
 blocksph_component(rigid DEPENDS blocksph_common)
-blocksph_component(gencase DEPENDS blocksph_common blocksph_casedef)
+blocksph_component(gencase DEPENDS blocksph_common blocksph_casedef blocksph_io blocksph_rigid)
 
 add_executable(gencase apps/gencase_main.cpp)
 target_link_libraries(gencase PRIVATE blocksph_gencase blocksph_io blocksph_rigid blocksph_casedef

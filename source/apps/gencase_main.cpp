@@ -1,2 +1,175 @@
-// Placeholder until the gencase pipeline lands (issue 2).
-int main() { return 1; }
+// gencase: turns a DualSPHysics-style case definition (CASE_Def.xml) into particles, boundary
+// normals and body mass properties, and writes the resolved case for the blocksph solver.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+#include <algorithm>
+
+#include <omp.h>
+
+#include "casedef/CaseReader.h"
+#include "common/InputError.h"
+#include "gencase/BuildCase.h"
+
+namespace {
+
+using blocksph::ExitCode;
+using blocksph::InputError;
+
+constexpr const char* kUsage = R"(usage: gencase CASE_Def.xml OUT/CASE [options]
+
+Reads the case definition CASE_Def.xml (DualSPHysics GenCase vocabulary) and writes
+  OUT/CASE.xml        the resolved case (constants, particle blocks, body properties)
+  OUT/CASE.bsp        the particles (binary, doc/file-formats.md)
+  OUT/CASE_All.vtp    all particles for ParaView (also _Bound.vtp and _Fluid.vtp)
+  OUT/CASE_<name>.vtp the shapes exported by <shapeout>
+The folder OUT is created if it does not exist.
+
+options:
+  --dp DP        re-resolve the case at particle spacing DP (m); also -dp:DP
+  --threads N    number of OpenMP threads (default: all cores)
+  --no-vtk       write only the resolved case and the particle file
+  --help         this text
+
+exit codes: 0 success, 2 bad input (message names file, line, element), 1 other failure
+)";
+
+struct Options {
+    std::string caseFile;
+    std::string outPrefix;
+    blocksph::gencase::BuildOptions build;
+    blocksph::gencase::WriteOptions write;
+    int threads = 0;
+};
+
+double parsePositive(const std::string& option, const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !(v > 0)) {
+        throw InputError({}, "option " + option, "invalid value '" + text + "'", "a number > 0");
+    }
+    return v;
+}
+
+Options parseArguments(int argc, char** argv, bool& helpOnly) {
+    Options o;
+    helpOnly = false;
+    std::vector<std::string> positional;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto next = [&]() -> std::string {
+            if (i + 1 >= argc) throw InputError({}, "option " + a, "missing value", "a value after it");
+            return argv[++i];
+        };
+        if (a == "--help" || a == "-h") {
+            helpOnly = true;
+            return o;
+        } else if (a == "--dp") {
+            o.build.dp = parsePositive(a, next());
+        } else if (a.rfind("-dp:", 0) == 0) {
+            o.build.dp = parsePositive("-dp", a.substr(4));
+        } else if (a == "--threads") {
+            o.threads = static_cast<int>(parsePositive(a, next()));
+        } else if (a == "--no-vtk") {
+            o.write.vtk = false;
+        } else if (!a.empty() && a[0] == '-') {
+            throw InputError({}, "option " + a, "unknown option", "one of those in gencase --help");
+        } else {
+            positional.push_back(a);
+        }
+    }
+    if (positional.size() != 2) {
+        throw InputError({}, "command line",
+                         "expected the case file and the output prefix, got " +
+                             std::to_string(positional.size()) + " arguments",
+                         "gencase CASE_Def.xml OUT/CASE (see --help)");
+    }
+    o.caseFile = positional[0];
+    o.outPrefix = positional[1];
+    return o;
+}
+
+void prepareOutputFolder(const std::string& outPrefix) {
+    const std::filesystem::path folder = std::filesystem::path(outPrefix).parent_path();
+    if (std::filesystem::path(outPrefix).filename().empty()) {
+        throw InputError({}, "output prefix '" + outPrefix + "'", "names a folder, not a case",
+                         "OUT/CASE");
+    }
+    if (folder.empty()) return;
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (ec || !std::filesystem::is_directory(folder)) {
+        throw InputError({}, "output folder '" + folder.string() + "'",
+                         "cannot be created: " + ec.message(), "a writable folder");
+    }
+}
+
+void printSummary(const blocksph::gencase::BuiltCase& b) {
+    const auto& k = b.resolved.constants;
+    std::printf("Case: %s (%s)\n", b.caseDef.file.c_str(), k.is2D ? "2D, x-z plane" : "3D");
+    std::printf("  dp=%g m  h=%g m (coefh=%g, h/dp=%g)  hswl=%g m\n", k.dp, k.h, k.coefh, k.h / k.dp,
+                k.hswl);
+    std::printf("  speedsystem=%g m/s  c0=%g m/s  B=%g Pa  rhop0=%g  gamma=%g\n", k.speedsystem,
+                k.speedsound, k.b, k.rhop0, k.gamma);
+    std::printf("  massfluid=%g kg  massbound=%g kg%s\n", k.massfluid, k.massbound,
+                k.is2D ? " (per metre of width)" : "");
+    std::printf("Particles: %u (fixed %u, moving %u, floating %u, fluid %u)\n", b.resolved.np,
+                b.resolved.nfixed, b.resolved.nmoving, b.resolved.nfloating, b.resolved.nfluid);
+    std::printf("  %-9s %7s %5s %10s %10s\n", "type", "mklocal", "mk", "begin", "count");
+    for (const auto& blk : b.resolved.blocks) {
+        std::printf("  %-9s %7d %5d %10u %10u\n", blocksph::toString(blk.type), blk.mkLocal, blk.mk,
+                    blk.begin, blk.count);
+    }
+    for (const auto& body : b.resolved.bodies) {
+        std::printf("Floating mkbound=%d: mass=%g kg  masspart=%g kg  center=(%g, %g, %g)%s\n",
+                    body.mkbound, body.mass, body.massParticle, body.center.x(), body.center.y(),
+                    body.center.z(), body.centerGiven ? " (given)" : "");
+        const auto& I = body.inertia;
+        std::printf("  inertia%s: [%g %g %g; %g %g %g; %g %g %g] kg m^2\n",
+                    body.inertiaGiven ? " (given)" : "", I(0, 0), I(0, 1), I(0, 2), I(1, 0),
+                    I(1, 1), I(1, 2), I(2, 0), I(2, 1), I(2, 2));
+    }
+    std::printf("Domain: (%g, %g, %g) - (%g, %g, %g)\n", b.resolved.domainMin.x(),
+                b.resolved.domainMin.y(), b.resolved.domainMin.z(), b.resolved.domainMax.x(),
+                b.resolved.domainMax.y(), b.resolved.domainMax.z());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        bool helpOnly = false;
+        const Options o = parseArguments(argc, argv, helpOnly);
+        if (helpOnly) {
+            std::fputs(kUsage, stdout);
+            return static_cast<int>(ExitCode::Success);
+        }
+        if (o.threads > 0) omp_set_num_threads(o.threads);
+        const auto t0 = std::chrono::steady_clock::now();
+        blocksph::gencase::BuiltCase built =
+            blocksph::gencase::buildCase(blocksph::casedef::readCase(o.caseFile), o.build);
+        const auto t1 = std::chrono::steady_clock::now();
+        printSummary(built);
+        prepareOutputFolder(o.outPrefix);
+        const auto files = blocksph::gencase::writeCase(built, o.outPrefix, o.write);
+        const auto t2 = std::chrono::steady_clock::now();
+        const double genSeconds = std::chrono::duration<double>(t1 - t0).count();
+        const double writeSeconds = std::chrono::duration<double>(t2 - t1).count();
+        std::printf("Files:\n");
+        for (const auto& f : files) std::printf("  %s\n", f.c_str());
+        std::printf("Time: generation %.3f s (%.3g particles/s), writing %.3f s, threads %d\n",
+                    genSeconds, built.resolved.np / std::max(genSeconds, 1e-9), writeSeconds,
+                    omp_get_max_threads());
+        return static_cast<int>(ExitCode::Success);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "gencase: %s\n", e.what());
+        return static_cast<int>(ExitCode::BadInput);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "gencase: error: %s\n", e.what());
+        return static_cast<int>(ExitCode::Failure);
+    }
+}

@@ -36,12 +36,12 @@ void writeParticlesVtp(const std::string& path, const ParticleSet& particles,
 
 /// The .pvd index of a time series; rewritten (atomically) on every add so it is always valid.
 class PvdWriter {
-public:
+  public:
     explicit PvdWriter(std::string path);
     /// file: path of the .vtp relative to the .pvd's folder.
     void add(double time, const std::string& file);
 
-private:
+  private:
     std::string path_;
     std::vector<std::pair<double, std::string>> entries_;
 };

@@ -1,0 +1,240 @@
+#include "casedef/XmlReader.h"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+namespace blocksph::casedef {
+namespace {
+
+// Attributes DualSPHysics tolerates on every element (documentation only).
+bool isCommentAttribute(const std::string& name) {
+    return name == "comment" || name == "units_comment";
+}
+
+bool isDisabled(const char* name) { return name != nullptr && name[0] == '_'; }
+
+}  // namespace
+
+std::string trim(const std::string& text) {
+    const auto isSpace = [](unsigned char ch) { return std::isspace(ch) != 0; };
+    auto begin = std::find_if_not(text.begin(), text.end(), isSpace);
+    auto end = std::find_if_not(text.rbegin(), text.rend(), isSpace).base();
+    return begin < end ? std::string(begin, end) : std::string();
+}
+
+std::vector<std::string> splitFlags(const std::string& text) {
+    std::vector<std::string> items;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t bar = text.find('|', start);
+        items.push_back(trim(text.substr(start, bar == std::string::npos ? bar : bar - start)));
+        if (bar == std::string::npos) break;
+        start = bar + 1;
+    }
+    return items;
+}
+
+std::optional<double> parseNumber(const std::string& text) {
+    const std::string s = trim(text);
+    // strtod also takes "inf", "nan" and hexadecimal floats: a case file never means those.
+    if (s.empty() ||
+        s.find_first_not_of("0123456789+-.eE") != std::string::npos) {
+        return std::nullopt;
+    }
+    errno = 0;
+    char* end = nullptr;
+    const double value = std::strtod(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(value)) {
+        return std::nullopt;
+    }
+    return value;
+}
+
+std::optional<long> parseInteger(const std::string& text) {
+    const std::string s = trim(text);
+    if (s.empty() || s.find_first_not_of("0123456789+-") != std::string::npos) return std::nullopt;
+    errno = 0;
+    char* end = nullptr;
+    const long value = std::strtol(s.c_str(), &end, 10);
+    if (end != s.c_str() + s.size() || errno == ERANGE) return std::nullopt;
+    return value;
+}
+
+std::optional<bool> parseBoolean(const std::string& text) {
+    const std::string s = trim(text);
+    if (s == "true" || s == "1") return true;
+    if (s == "false" || s == "0") return false;
+    return std::nullopt;
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+    std::string out;
+    for (const auto& n : names) {
+        if (!out.empty()) out += ", ";
+        out += n;
+    }
+    return out;
+}
+
+void loadXmlFile(tinyxml2::XMLDocument& doc, const std::string& file, const SourceLocation& from,
+                 const std::string& element) {
+    {
+        std::ifstream probe(file);
+        if (!probe) {
+            throw InputError(from, element, "cannot open the XML file '" + file + "'",
+                             "an existing, readable file");
+        }
+    }
+    if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
+        const char* reason = doc.ErrorStr();
+        throw InputError(SourceLocation{file, doc.ErrorLineNum()}, "XML",
+                         std::string("malformed XML: ") + (reason ? reason : "parse error"),
+                         "well-formed XML");
+    }
+}
+
+XmlNode::XmlNode(const tinyxml2::XMLElement* element, const std::string& file)
+    : element_(element), file_(file) {}
+
+std::string XmlNode::name() const { return element_->Name(); }
+std::string XmlNode::tag() const { return "<" + name() + ">"; }
+SourceLocation XmlNode::loc() const { return SourceLocation{file_, element_->GetLineNum()}; }
+
+void XmlNode::fail(const std::string& problem, const std::string& expected) const {
+    throw InputError(loc(), tag(), problem, expected);
+}
+
+void XmlNode::failAttribute(const std::string& attr, const std::string& problem,
+                            const std::string& expected) const {
+    throw InputError(loc(), tag() + " attribute '" + attr + "'", problem, expected);
+}
+
+void XmlNode::allowAttributes(const std::vector<std::string>& allowed) const {
+    for (const tinyxml2::XMLAttribute* a = element_->FirstAttribute(); a; a = a->Next()) {
+        const std::string n = a->Name();
+        if (isCommentAttribute(n)) continue;
+        if (std::find(allowed.begin(), allowed.end(), n) == allowed.end()) {
+            fail("unknown attribute '" + n + "'",
+                 allowed.empty() ? std::string("no attributes besides comment")
+                                 : "one of: " + joinNames(allowed) + ", comment, units_comment");
+        }
+    }
+}
+
+std::vector<XmlNode> XmlNode::children() const {
+    std::vector<XmlNode> out;
+    for (const tinyxml2::XMLElement* e = element_->FirstChildElement(); e;
+         e = e->NextSiblingElement()) {
+        if (!isDisabled(e->Name())) out.emplace_back(e, file_);
+    }
+    return out;
+}
+
+std::vector<XmlNode> XmlNode::childrenAmong(const std::vector<std::string>& allowed) const {
+    std::vector<XmlNode> out = children();
+    for (const XmlNode& c : out) {
+        if (std::find(allowed.begin(), allowed.end(), c.name()) == allowed.end()) {
+            c.fail("unknown element " + c.tag() + " inside " + tag(),
+                   allowed.empty() ? std::string("no child elements")
+                                   : "one of: " + joinNames(allowed));
+        }
+    }
+    return out;
+}
+
+std::optional<XmlNode> XmlNode::child(const std::string& childName) const {
+    std::optional<XmlNode> found;
+    for (const XmlNode& c : children()) {
+        if (c.name() != childName) continue;
+        if (found) {
+            c.fail("duplicate element " + c.tag() + " (first at line " +
+                       std::to_string(found->loc().line) + ")",
+                   "at most one " + c.tag() + " inside " + tag());
+        }
+        found = c;
+    }
+    return found;
+}
+
+XmlNode XmlNode::requireChild(const std::string& childName) const {
+    std::optional<XmlNode> c = child(childName);
+    if (!c) fail("missing required element <" + childName + ">", "a <" + childName + "> child");
+    return *c;
+}
+
+bool XmlNode::has(const std::string& attr) const {
+    return element_->Attribute(attr.c_str()) != nullptr;
+}
+
+std::optional<std::string> XmlNode::optText(const std::string& attr) const {
+    const char* v = element_->Attribute(attr.c_str());
+    if (!v) return std::nullopt;
+    return std::string(v);
+}
+
+std::string XmlNode::text(const std::string& attr) const {
+    std::optional<std::string> v = optText(attr);
+    if (!v) failAttribute(attr, "missing required attribute '" + attr + "'", "a value for it");
+    return *v;
+}
+
+double XmlNode::number(const std::string& attr) const {
+    const std::string v = text(attr);
+    std::optional<double> d = parseNumber(v);
+    if (!d) failAttribute(attr, "'" + v + "' is not a number", "a decimal number such as 0.5 or 1e-3");
+    return *d;
+}
+
+double XmlNode::number(const std::string& attr, double fallback) const {
+    return has(attr) ? number(attr) : fallback;
+}
+
+int XmlNode::integer(const std::string& attr) const {
+    const std::string v = text(attr);
+    std::optional<long> i = parseInteger(v);
+    if (!i || *i < -2147483647L || *i > 2147483647L) {
+        failAttribute(attr, "'" + v + "' is not an integer", "a whole number such as 2");
+    }
+    return static_cast<int>(*i);
+}
+
+int XmlNode::integer(const std::string& attr, int fallback) const {
+    return has(attr) ? integer(attr) : fallback;
+}
+
+bool XmlNode::boolean(const std::string& attr, bool fallback) const {
+    if (!has(attr)) return fallback;
+    const std::string v = text(attr);
+    std::optional<bool> b = parseBoolean(v);
+    if (!b) failAttribute(attr, "'" + v + "' is not a boolean", "true, false, 1 or 0");
+    return *b;
+}
+
+Vec3 XmlNode::vec3(const char* x, const char* y, const char* z) const {
+    return Vec3(number(x), number(y), number(z));
+}
+
+std::string XmlNode::content() const {
+    const char* t = element_->GetText();
+    return t ? trim(t) : std::string();
+}
+
+double XmlNode::valueNumber(const std::vector<std::string>& extra) const {
+    std::vector<std::string> allowed = extra;
+    allowed.push_back("value");
+    allowAttributes(allowed);
+    return number("value");
+}
+
+int XmlNode::valueInteger() const {
+    allowAttributes({"value"});
+    return integer("value");
+}
+
+}  // namespace blocksph::casedef
