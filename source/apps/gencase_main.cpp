@@ -1,5 +1,6 @@
 // gencase: turns a DualSPHysics-style case definition (CASE_Def.xml) into particles, boundary
 // normals and body mass properties, and writes the resolved case for the blocksph solver.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -7,7 +8,6 @@
 #include <iostream>
 #include <string>
 #include <vector>
-#include <algorithm>
 
 #include <omp.h>
 
@@ -62,7 +62,8 @@ Options parseArguments(int argc, char** argv, bool& helpOnly) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&]() -> std::string {
-            if (i + 1 >= argc) throw InputError({}, "option " + a, "missing value", "a value after it");
+            if (i + 1 >= argc)
+                throw InputError({}, "option " + a, "missing value", "a value after it");
             return argv[++i];
         };
         if (a == "--help" || a == "-h") {
@@ -99,7 +100,8 @@ void prepareOutputFolder(const std::string& outPrefix) {
         throw InputError({}, "output prefix '" + outPrefix + "'", "names a folder, not a case",
                          "OUT/CASE");
     }
-    if (folder.empty()) return;
+    if (folder.empty())
+        return;
     std::error_code ec;
     std::filesystem::create_directories(folder, ec);
     if (ec || !std::filesystem::is_directory(folder)) {
@@ -111,8 +113,8 @@ void prepareOutputFolder(const std::string& outPrefix) {
 void printSummary(const blocksph::gencase::BuiltCase& b) {
     const auto& k = b.resolved.constants;
     std::printf("Case: %s (%s)\n", b.caseDef.file.c_str(), k.is2D ? "2D, x-z plane" : "3D");
-    std::printf("  dp=%g m  h=%g m (coefh=%g, h/dp=%g)  hswl=%g m\n", k.dp, k.h, k.coefh, k.h / k.dp,
-                k.hswl);
+    std::printf("  dp=%g m  h=%g m (coefh=%g, h/dp=%g)  hswl=%g m\n", k.dp, k.h, k.coefh,
+                k.h / k.dp, k.hswl);
     std::printf("  speedsystem=%g m/s  c0=%g m/s  B=%g Pa  rhop0=%g  gamma=%g\n", k.speedsystem,
                 k.speedsound, k.b, k.rhop0, k.gamma);
     std::printf("  massfluid=%g kg  massbound=%g kg%s\n", k.massfluid, k.massbound,
@@ -148,7 +150,8 @@ int main(int argc, char** argv) {
             std::fputs(kUsage, stdout);
             return static_cast<int>(ExitCode::Success);
         }
-        if (o.threads > 0) omp_set_num_threads(o.threads);
+        if (o.threads > 0)
+            omp_set_num_threads(o.threads);
         const auto t0 = std::chrono::steady_clock::now();
         blocksph::gencase::BuiltCase built =
             blocksph::gencase::buildCase(blocksph::casedef::readCase(o.caseFile), o.build);
@@ -160,7 +163,8 @@ int main(int argc, char** argv) {
         const double genSeconds = std::chrono::duration<double>(t1 - t0).count();
         const double writeSeconds = std::chrono::duration<double>(t2 - t1).count();
         std::printf("Files:\n");
-        for (const auto& f : files) std::printf("  %s\n", f.c_str());
+        for (const auto& f : files)
+            std::printf("  %s\n", f.c_str());
         std::printf("Time: generation %.3f s (%.3g particles/s), writing %.3f s, threads %d\n",
                     genSeconds, built.resolved.np / std::max(genSeconds, 1e-9), writeSeconds,
                     omp_get_max_threads());

@@ -32,11 +32,11 @@ struct ConstantsDef {
     Vec3 gravity{0, 0, -9.81};  ///< m/s^2
     double rhop0 = 1000;        ///< kg/m^3
     RhopGradient rhopgradient = RhopGradient::WaterColumn;
-    AutoValue hswl;         ///< m, still-water depth used for speedsystem
-    double gamma = 7;       ///< Tait exponent
-    AutoValue speedsystem;  ///< m/s, default sqrt(|g| hswl)
-    double coefsound = 20;  ///< c0 = coefsound * speedsystem
-    AutoValue speedsound;   ///< m/s, c0
+    AutoValue hswl;               ///< m, still-water depth used for speedsystem
+    double gamma = 7;             ///< Tait exponent
+    AutoValue speedsystem;        ///< m/s, default sqrt(|g| hswl)
+    double coefsound = 20;        ///< c0 = coefsound * speedsystem
+    AutoValue speedsound;         ///< m/s, c0
     std::optional<double> coefh;  ///< h = coefh sqrt(d) dp (default 0.866025 when hdp is absent)
     std::optional<double> hdp;    ///< h = hdp dp
     double cflnumber = 0.2;
@@ -57,7 +57,7 @@ struct MkConfig {
 
 /// <geometry><definition>. pointmin.y == pointmax.y makes a 2D case in the x-z plane at that y.
 struct GeometryDefinition {
-    double dp = 0;  ///< m, particle spacing (sphere/disc diameter in the MSDEM)
+    double dp = 0;                 ///< m, particle spacing (sphere/disc diameter in the MSDEM)
     Vec3 pointref = Vec3::Zero();  ///< lattice anchor: nodes at pointref + dp * integer vector
     Vec3 pointmin = Vec3::Zero();
     Vec3 pointmax = Vec3::Zero();
@@ -100,20 +100,35 @@ enum ShapeModeFlag : unsigned {
     kShapeReal = 1u << 5
 };
 
-struct CmdSetMkFluid { int mk = 0; };
-struct CmdSetMkBound { int mk = 0; };
+struct CmdSetMkFluid {
+    int mk = 0;
+};
+struct CmdSetMkBound {
+    int mk = 0;
+};
 struct CmdSetMkVoid {};
-struct CmdSetDrawMode { DrawMode mode = DrawMode::Full; };
-struct CmdSetShapeMode { unsigned flags = kShapeActual | kShapeBound | kShapeFluid; };
-struct CmdMove { Vec3 offset = Vec3::Zero(); };
+struct CmdSetDrawMode {
+    DrawMode mode = DrawMode::Full;
+};
+struct CmdSetShapeMode {
+    unsigned flags = kShapeActual | kShapeBound | kShapeFluid;
+};
+struct CmdMove {
+    Vec3 offset = Vec3::Zero();
+};
 /// Rotation by angle (degrees) about an axis through the origin of the current frame.
-struct CmdRotate { double angleDeg = 0; Vec3 axis{0, 0, 1}; };
-struct CmdScale { Vec3 factor{1, 1, 1}; };
+struct CmdRotate {
+    double angleDeg = 0;
+    Vec3 axis{0, 0, 1};
+};
+struct CmdScale {
+    Vec3 factor{1, 1, 1};
+};
 struct CmdMatrixReset {};
 
 struct CmdDrawBox {
-    bool solidFill = true;   ///< <boxfill>solid</boxfill>
-    unsigned faces = 0;      ///< BoxFace bits when not solid
+    bool solidFill = true;  ///< <boxfill>solid</boxfill>
+    unsigned faces = 0;     ///< BoxFace bits when not solid
     Vec3 point = Vec3::Zero();
     Vec3 size = Vec3::Zero();  ///< from <size> or <endpoint> - <point>
     NormalSide normals = NormalSide::Auto;
@@ -158,7 +173,7 @@ struct CmdDrawFileStl {
     Vec3 scale{1, 1, 1};
     Vec3 rotateDeg = Vec3::Zero();
     Vec3 move = Vec3::Zero();
-    bool center = false;  ///< <drawcenter/>: centre the mesh's bounding box at the origin first
+    bool center = false;    ///< <drawcenter/>: centre the mesh's bounding box at the origin first
     bool autofill = false;  ///< also fill the interior (needs a closed mesh)
     NormalSide normals = NormalSide::Auto;
 };
@@ -178,11 +193,11 @@ struct CmdShapeOut {
     bool reset = false;
 };
 
-using Command = std::variant<CmdSetMkFluid, CmdSetMkBound, CmdSetMkVoid, CmdSetDrawMode,
-                             CmdSetShapeMode, CmdMove, CmdRotate, CmdScale, CmdMatrixReset,
-                             CmdDrawBox, CmdDrawCylinder, CmdDrawSphere, CmdDrawPolygon,
-                             CmdDrawPrism, CmdDrawBeach, CmdDrawFileStl, CmdFillBox, CmdFillPoint,
-                             CmdShapeOut>;
+using Command =
+    std::variant<CmdSetMkFluid, CmdSetMkBound, CmdSetMkVoid, CmdSetDrawMode, CmdSetShapeMode,
+                 CmdMove, CmdRotate, CmdScale, CmdMatrixReset, CmdDrawBox, CmdDrawCylinder,
+                 CmdDrawSphere, CmdDrawPolygon, CmdDrawPrism, CmdDrawBeach, CmdDrawFileStl,
+                 CmdFillBox, CmdFillPoint, CmdShapeOut>;
 
 /// <list>/<runlist> are expanded by the reader: the executor sees a flat sequence.
 struct CommandEntry {
@@ -207,7 +222,7 @@ struct FloatingDef {
     std::optional<Vec3> center;
     std::optional<Mat3> inertia;  ///< from <inertia> (diagonal) or <inertiafull>
     Vec3 linearvelini = Vec3::Zero();
-    Vec3 angularvelini = Vec3::Zero();  ///< rad/s
+    Vec3 angularvelini = Vec3::Zero();        ///< rad/s
     Eigen::Vector3i translationDOF{1, 1, 1};  ///< 0 = locked
     Eigen::Vector3i rotationDOF{1, 1, 1};
     TimeSeries3 linearforce;   ///< N, external force at the centre
@@ -220,9 +235,9 @@ struct MaterialProperty {
     std::string name;
     std::optional<double> youngModulus;  ///< Pa
     std::optional<double> poissonRatio;
-    std::optional<double> restitution;   ///< Restitution_Coefficient, 0 < e <= 1
-    std::optional<double> kfric;         ///< kinetic friction coefficient
-    std::optional<double> sfric;         ///< static friction coefficient (default: kfric)
+    std::optional<double> restitution;  ///< Restitution_Coefficient, 0 < e <= 1
+    std::optional<double> kfric;        ///< kinetic friction coefficient
+    std::optional<double> sfric;        ///< static friction coefficient (default: kfric)
     SourceLocation loc;
 };
 
@@ -236,11 +251,14 @@ struct Properties {
     std::vector<MaterialProperty> materials;  ///< inline <property> and from <propertyfile>
     std::vector<PropertyLink> links;
     /// Property of an mkbound: its floating's property attribute, else its link; nullptr if none.
-    const MaterialProperty* forMkbound(int mkbound, const std::vector<FloatingDef>& floatings) const;
+    const MaterialProperty* forMkbound(int mkbound,
+                                       const std::vector<FloatingDef>& floatings) const;
 };
 
 struct MvWait {};
-struct MvRect { Vec3 vel = Vec3::Zero(); };  ///< m/s
+struct MvRect {
+    Vec3 vel = Vec3::Zero();
+};  ///< m/s
 struct MvRectSinu {
     Vec3 freq = Vec3::Zero();   ///< Hz
     Vec3 ampl = Vec3::Zero();   ///< m
@@ -274,38 +292,40 @@ struct MotionObject {
 // ---- execution ---------------------------------------------------------------------------------
 
 enum class WaveOrder { First = 1, Second = 2 };
+const char* toString(WaveOrder o);
 struct PistonDef {
     int mkbound = 0;
-    double start = 0;       ///< s
-    double duration = 0;    ///< s, 0 = until the end
-    double depth = 0;       ///< m
+    double start = 0;     ///< s
+    double duration = 0;  ///< s, 0 = until the end
+    double depth = 0;     ///< m
     Vec3 pistondir{1, 0, 0};
     WaveOrder waveorder = WaveOrder::First;
     double waveheight = 0;  ///< m
     double waveperiod = 0;  ///< s
     double gainstroke = 1;
-    double phase = 0;       ///< in units of pi
-    double ramp = 0;        ///< periods
+    double phase = 0;  ///< in units of pi
+    double ramp = 0;   ///< periods
     SourceLocation loc;
 };
 
 struct GaugeDefaults {
     bool savevtkpart = false;
-    double computedt = -1;  ///< s; -1 = TimeOut, 0 = every step
+    double computedt = -1;                             ///< s; -1 = TimeOut, 0 = every step
     double computetimeStart = 0, computetimeEnd = -1;  ///< -1 = end of simulation
     bool output = false;
     double outputdt = -1;
     double outputtimeStart = 0, outputtimeEnd = -1;
 };
 enum class GaugeKind { Swl, Velocity, MaxZ };
+const char* toString(GaugeKind k);
 struct GaugeDef {
     GaugeKind kind = GaugeKind::Swl;
     std::string name;
     double computedt = -1, outputdt = -1;  ///< -1 = from <default>
-    Vec3 point0 = Vec3::Zero();  ///< swl/maxz: start; velocity: the point
-    Vec3 point2 = Vec3::Zero();  ///< swl/maxz: end
-    double pointdp = 0;          ///< m, swl step (from coefdp * dp or dp)
-    double masslimit = -1;       ///< coef of massfluid; -1 = 0.5 (3D) / 0.4 (2D)
+    Vec3 point0 = Vec3::Zero();            ///< swl/maxz: start; velocity: the point
+    Vec3 point2 = Vec3::Zero();            ///< swl/maxz: end
+    double pointdp = 0;                    ///< m, swl step (from coefdp * dp or dp)
+    double masslimit = -1;                 ///< coef of massfluid; -1 = 0.5 (3D) / 0.4 (2D)
     SourceLocation loc;
 };
 
@@ -313,8 +333,11 @@ struct GaugeDef {
 /// "default +/- N%" (percent of the particle extent along that axis).
 struct DomainBound {
     enum class Mode { Default, Value, DefaultPlus, DefaultPercent } mode = Mode::Default;
+    /// Value: the coordinate (m); DefaultPlus: signed offset (m, "default - 1" gives -1);
+    /// DefaultPercent: signed percentage ("default + 50%" gives 50).
     double value = 0;
 };
+const char* toString(DomainBound::Mode m);
 
 /// <execution><parameters>: every key BlockSPH uses, typed, with DualSPHysics's defaults. Keys
 /// that DualSPHysics accepts but BlockSPH does not implement are rejected by the reader with a
@@ -326,8 +349,8 @@ struct ExecutionParameters {
     int viscoTreatment = 1;  ///< 1 artificial, 2 laminar+SPS, 3 laminar
     std::optional<double> visco;
     double viscoBoundFactor = 1;
-    int boundary = 1;        ///< 1 DBC, 2 modified DBC (Shepard fluid average, notes §5.3)
-    int densityDT = 0;       ///< 0 none, 1 Molteni, 2 Fourtakas, 3 Fourtakas full
+    int boundary = 1;   ///< 1 DBC, 2 modified DBC (Shepard fluid average, notes §5.3)
+    int densityDT = 0;  ///< 0 none, 1 Molteni, 2 Fourtakas, 3 Fourtakas full
     double densityDTvalue = 0.1;
     int shifting = 0;
     double shiftCoef = -2;

@@ -13,15 +13,15 @@ namespace {
 // DualSPHysics commands that BlockSPH does not execute: named in the error so the user knows the
 // element is real but unsupported (notes §10.2).
 const std::set<std::string> kUnsupportedCommands = {
-    "drawellipsoid", "drawtriangle", "drawextrude", "drawpyramid", "drawfileply", "drawfilevtk",
-    "drawfilecsv",   "rotateline",   "rotateadv",   "matrixsave",  "matrixload",  "fillfigure",
+    "drawellipsoid", "drawtriangle", "drawextrude", "drawpyramid", "drawfileply",   "drawfilevtk",
+    "drawfilecsv",   "rotateline",   "rotateadv",   "matrixsave",  "matrixload",    "fillfigure",
     "fillprism",     "newvarcte",    "printf",      "abort",       "setfrdrawmode", "redrawnear"};
 
 const std::vector<std::string> kCommandNames = {
-    "setmkfluid",  "setmkbound",   "setmkvoid",    "setdrawmode", "setshapemode", "move",
-    "rotate",      "scale",        "matrixreset",  "drawbox",     "drawcylinder", "drawsphere",
-    "drawpolygon", "drawprism",    "drawbeach",    "drawfilestl", "fillbox",      "fillpoint",
-    "shapeout",    "runlist"};
+    "setmkfluid",   "setmkbound", "setmkvoid",   "setdrawmode", "setshapemode",
+    "move",         "rotate",     "scale",       "matrixreset", "drawbox",
+    "drawcylinder", "drawsphere", "drawpolygon", "drawprism",   "drawbeach",
+    "drawfilestl",  "fillbox",    "fillpoint",   "shapeout",    "runlist"};
 
 constexpr unsigned kMaxMaskFace = 32;
 
@@ -32,16 +32,20 @@ Vec3 point(const XmlNode& n) {
 
 NormalSide readNormalSide(const XmlNode& n) {
     const std::string v = n.optText("normals").value_or("auto");
-    if (v == "auto") return NormalSide::Auto;
-    if (v == "outward") return NormalSide::Outward;
-    if (v == "inward") return NormalSide::Inward;
+    if (v == "auto")
+        return NormalSide::Auto;
+    if (v == "outward")
+        return NormalSide::Outward;
+    if (v == "inward")
+        return NormalSide::Inward;
     n.failAttribute("normals", "invalid value '" + v + "'", "auto, outward or inward");
 }
 
 /// DualSPHysics writes masks either as a plain number (bits) or as "1 | 2 | 6" (face numbers,
 /// face k = bit value 1 << (k-1)).
 unsigned readMask(const XmlNode& n) {
-    if (!n.has("mask")) return 0;
+    if (!n.has("mask"))
+        return 0;
     const std::string v = n.text("mask");
     const auto bad = [&]() {
         n.failAttribute("mask", "invalid mask '" + v + "'",
@@ -49,13 +53,15 @@ unsigned readMask(const XmlNode& n) {
     };
     if (v.find('|') == std::string::npos) {
         const std::optional<long> bits = parseInteger(v);
-        if (!bits || *bits < 0 || *bits > 0xFFFFFFFFL) bad();
+        if (!bits || *bits < 0 || *bits > 0xFFFFFFFFL)
+            bad();
         return static_cast<unsigned>(*bits);
     }
     unsigned mask = 0;
     for (const std::string& item : splitFlags(v)) {
         const std::optional<long> face = parseInteger(item);
-        if (!face || *face < 1 || *face > static_cast<long>(kMaxMaskFace)) bad();
+        if (!face || *face < 1 || *face > static_cast<long>(kMaxMaskFace))
+            bad();
         mask |= 1u << (*face - 1);
     }
     return mask;
@@ -63,7 +69,8 @@ unsigned readMask(const XmlNode& n) {
 
 std::vector<Vec3> pointList(const XmlNode& n, std::size_t minimum, bool even) {
     std::vector<Vec3> pts;
-    for (const XmlNode& c : n.childrenAmong({"point"})) pts.push_back(point(c));
+    for (const XmlNode& c : n.childrenAmong({"point"}))
+        pts.push_back(point(c));
     if (pts.size() < minimum || (even && pts.size() % 2 != 0)) {
         n.fail("has " + std::to_string(pts.size()) + " <point> elements",
                even ? "an even number >= " + std::to_string(minimum) + " of <point> elements"
@@ -74,7 +81,8 @@ std::vector<Vec3> pointList(const XmlNode& n, std::size_t minimum, bool even) {
 
 double positiveRadius(const XmlNode& n) {
     const double r = n.number("radius");
-    if (!(r > 0)) n.failAttribute("radius", "must be positive, got " + n.text("radius"), "a number > 0 (m)");
+    if (!(r > 0))
+        n.failAttribute("radius", "must be positive, got " + n.text("radius"), "a number > 0 (m)");
     return r;
 }
 
@@ -131,8 +139,10 @@ Command readDrawBox(const XmlNode& n) {
     box.point = point(n.requireChild("point"));
     const std::optional<XmlNode> size = n.child("size");
     const std::optional<XmlNode> endpoint = n.child("endpoint");
-    if (size && endpoint) endpoint->fail("both <size> and <endpoint> given", "only one of them");
-    if (!size && !endpoint) n.fail("missing <size> or <endpoint>", "one of them");
+    if (size && endpoint)
+        endpoint->fail("both <size> and <endpoint> given", "only one of them");
+    if (!size && !endpoint)
+        n.fail("missing <size> or <endpoint>", "one of them");
     box.size = size ? point(*size) : Vec3(point(*endpoint) - box.point);
     const XmlNode& sizeNode = size ? *size : *endpoint;
     if ((box.size.array() < 0).any()) {
@@ -147,17 +157,20 @@ Command readDrawFileStl(const XmlNode& n, const CaseDef& c) {
     stl.normals = readNormalSide(n);
     stl.autofill = n.boolean("autofill", false);
     const std::filesystem::path given(n.text("file"));
-    const std::filesystem::path resolved = given.is_absolute() ? given : std::filesystem::path(c.dir) / given;
+    const std::filesystem::path resolved =
+        given.is_absolute() ? given : std::filesystem::path(c.dir) / given;
     stl.file = resolved.string();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(resolved, ec)) {
         n.failAttribute("file", "STL file '" + stl.file + "' does not exist",
                         "a path to an STL file, relative to the case file's folder");
     }
-    for (const XmlNode& t : n.childrenAmong({"drawscale", "drawrotate", "drawmove", "drawcenter"})) {
+    for (const XmlNode& t :
+         n.childrenAmong({"drawscale", "drawrotate", "drawmove", "drawcenter"})) {
         if (t.name() == "drawscale") {
             stl.scale = point(t);
-            if ((stl.scale.array() == 0).any()) t.fail("scale factor 0", "non-zero factors");
+            if ((stl.scale.array() == 0).any())
+                t.fail("scale factor 0", "non-zero factors");
         } else if (t.name() == "drawrotate") {
             t.allowAttributes({"angx", "angy", "angz"});
             stl.rotateDeg = Vec3(t.number("angx", 0), t.number("angy", 0), t.number("angz", 0));
@@ -179,11 +192,13 @@ Command readCommand(const XmlNode& n, const CaseDef& c) {
         const int v = n.integer("mk");
         const int count = name == "setmkfluid" ? mk.fluidcount : mk.boundcount;
         if (v < 0 || v > count) {
-            n.failAttribute("mk", "mk " + std::to_string(v) + " is out of range",
-                            "0 <= mk <= " + std::string(name == "setmkfluid" ? "fluidcount" : "boundcount") +
-                                " (" + std::to_string(count) + ")");
+            n.failAttribute(
+                "mk", "mk " + std::to_string(v) + " is out of range",
+                "0 <= mk <= " + std::string(name == "setmkfluid" ? "fluidcount" : "boundcount") +
+                    " (" + std::to_string(count) + ")");
         }
-        if (name == "setmkfluid") return CmdSetMkFluid{v};
+        if (name == "setmkfluid")
+            return CmdSetMkFluid{v};
         return CmdSetMkBound{v};
     }
     if (name == "setmkvoid") {
@@ -193,10 +208,15 @@ Command readCommand(const XmlNode& n, const CaseDef& c) {
     if (name == "setdrawmode") {
         n.allowAttributes({"mode"});
         const std::string m = n.text("mode");
-        if (m == "full") return CmdSetDrawMode{DrawMode::Full};
-        if (m == "solid") return CmdSetDrawMode{DrawMode::Solid};
-        if (m == "face") return CmdSetDrawMode{DrawMode::Face};
-        if (m == "wire") n.failAttribute("mode", "draw mode 'wire' is not supported by BlockSPH", "full, solid or face");
+        if (m == "full")
+            return CmdSetDrawMode{DrawMode::Full};
+        if (m == "solid")
+            return CmdSetDrawMode{DrawMode::Solid};
+        if (m == "face")
+            return CmdSetDrawMode{DrawMode::Face};
+        if (m == "wire")
+            n.failAttribute("mode", "draw mode 'wire' is not supported by BlockSPH",
+                            "full, solid or face");
         n.failAttribute("mode", "invalid draw mode '" + m + "'", "full, solid or face");
     }
     if (name == "setshapemode") {
@@ -209,29 +229,34 @@ Command readCommand(const XmlNode& n, const CaseDef& c) {
         for (const std::string& item : splitFlags(n.content())) {
             auto it = flags.find(item);
             if (it == flags.end()) {
-                n.fail("invalid shape mode '" + item + "'", "actual | dp | bound | fluid | void | real");
+                n.fail("invalid shape mode '" + item + "'",
+                       "actual | dp | bound | fluid | void | real");
             }
             s.flags |= it->second;
         }
         return s;
     }
-    if (name == "move") return CmdMove{point(n)};
+    if (name == "move")
+        return CmdMove{point(n)};
     if (name == "rotate") {
         n.allowAttributes({"ang", "x", "y", "z"});
         CmdRotate r{n.number("ang"), n.vec3()};
-        if (r.axis.norm() == 0) n.fail("rotation axis is zero", "a non-zero axis (x, y, z)");
+        if (r.axis.norm() == 0)
+            n.fail("rotation axis is zero", "a non-zero axis (x, y, z)");
         return r;
     }
     if (name == "scale") {
         CmdScale s{point(n)};
-        if ((s.factor.array() == 0).any()) n.fail("scale factor 0", "non-zero factors in x, y, z");
+        if ((s.factor.array() == 0).any())
+            n.fail("scale factor 0", "non-zero factors in x, y, z");
         return s;
     }
     if (name == "matrixreset") {
         n.allowAttributes({});
         return CmdMatrixReset{};
     }
-    if (name == "drawbox") return readDrawBox(n);
+    if (name == "drawbox")
+        return readDrawBox(n);
     if (name == "drawcylinder") {
         n.allowAttributes({"radius", "mask", "normals"});
         CmdDrawCylinder cyl;
@@ -239,10 +264,13 @@ Command readCommand(const XmlNode& n, const CaseDef& c) {
         cyl.mask = readMask(n);
         cyl.normals = readNormalSide(n);
         const std::vector<Vec3> pts = pointList(n, 2, false);
-        if (pts.size() != 2) n.fail("has " + std::to_string(pts.size()) + " <point> elements", "exactly 2 (the axis ends)");
+        if (pts.size() != 2)
+            n.fail("has " + std::to_string(pts.size()) + " <point> elements",
+                   "exactly 2 (the axis ends)");
         cyl.p1 = pts[0];
         cyl.p2 = pts[1];
-        if (cyl.p1 == cyl.p2) n.fail("both axis points are equal", "two distinct <point> elements");
+        if (cyl.p1 == cyl.p2)
+            n.fail("both axis points are equal", "two distinct <point> elements");
         return cyl;
     }
     if (name == "drawsphere") {
@@ -266,7 +294,8 @@ Command readCommand(const XmlNode& n, const CaseDef& c) {
         n.allowAttributes({"mask", "normals"});
         return CmdDrawBeach{pointList(n, 3, false), readMask(n), readNormalSide(n)};
     }
-    if (name == "drawfilestl") return readDrawFileStl(n, c);
+    if (name == "drawfilestl")
+        return readDrawFileStl(n, c);
     if (name == "fillbox") {
         n.allowAttributes({"x", "y", "z"});
         CmdFillBox f;
@@ -276,7 +305,8 @@ Command readCommand(const XmlNode& n, const CaseDef& c) {
         f.point = point(n.requireChild("point"));
         const XmlNode sizeNode = n.requireChild("size");
         f.size = point(sizeNode);
-        if ((f.size.array() < 0).any()) sizeNode.fail("the box has a negative size", "size >= 0");
+        if ((f.size.array() < 0).any())
+            sizeNode.fail("the box has a negative size", "size >= 0");
         return f;
     }
     if (name == "fillpoint") {
@@ -305,7 +335,8 @@ struct ListExpander {
                 n.fail("command " + n.tag() + " is not supported by BlockSPH",
                        "one of: " + joinNames(kCommandNames));
             }
-            if (std::find(kCommandNames.begin(), kCommandNames.end(), name) == kCommandNames.end()) {
+            if (std::find(kCommandNames.begin(), kCommandNames.end(), name) ==
+                kCommandNames.end()) {
                 n.fail("unknown element " + n.tag() + " inside " + list.tag(),
                        "one of: " + joinNames(kCommandNames));
             }
@@ -323,7 +354,8 @@ struct ListExpander {
         auto it = lists.find(target);
         if (it == lists.end()) {
             std::vector<std::string> known;
-            for (const auto& kv : lists) known.push_back(kv.first);
+            for (const auto& kv : lists)
+                known.push_back(kv.first);
             n.failAttribute("name", "no <list name=\"" + target + "\"> is defined",
                             known.empty() ? std::string("a <list> defined in <commands>")
                                           : "one of: " + joinNames(known));
@@ -346,7 +378,8 @@ std::vector<CommandEntry> readCommands(const XmlNode& commands, const CaseDef& c
     for (const XmlNode& n : commands.childrenAmong({"list", "mainlist"})) {
         n.allowAttributes(n.name() == "list" ? std::vector<std::string>{"name"}
                                              : std::vector<std::string>{});
-        if (n.name() != "list") continue;
+        if (n.name() != "list")
+            continue;
         const std::string name = n.text("name");
         if (!expander.lists.emplace(name, n).second) {
             n.failAttribute("name", "duplicate list name '" + name + "'", "unique list names");

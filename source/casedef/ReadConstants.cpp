@@ -1,6 +1,7 @@
 // <constantsdef>, <mkconfig> and <geometry><definition> (notes §1.1, §4, §10.1).
 #include <cstdint>
 #include <limits>
+#include <set>
 
 #include "casedef/ReadSections.h"
 
@@ -11,7 +12,8 @@ constexpr int kMaxGlobalMk = std::numeric_limits<std::uint16_t>::max();
 
 double positiveValue(const XmlNode& n) {
     const double v = n.valueNumber();
-    if (!(v > 0)) n.failAttribute("value", "must be positive, got " + n.text("value"), "a number > 0");
+    if (!(v > 0))
+        n.failAttribute("value", "must be positive, got " + n.text("value"), "a number > 0");
     return v;
 }
 
@@ -23,9 +25,10 @@ AutoValue readAutoValue(const XmlNode& n) {
     out.automatic = n.boolean("auto", !n.has("value"));
     out.value = n.number("value", 0);
     if (!out.automatic && !(out.value > 0)) {
-        n.failAttribute("value", "must be positive when auto=\"false\", got " +
-                                     n.optText("value").value_or("nothing"),
-                        "a number > 0, or auto=\"true\"");
+        n.failAttribute(
+            "value",
+            "must be positive when auto=\"false\", got " + n.optText("value").value_or("nothing"),
+            "a number > 0, or auto=\"true\"");
     }
     return out;
 }
@@ -37,11 +40,15 @@ ConstantsDef readConstants(const XmlNode& node) {
     ConstantsDef c;
     c.loc = node.loc();
     std::optional<XmlNode> coefhNode, hdpNode;
+    std::set<std::string> seen;
     for (const XmlNode& n :
          node.childrenAmong({"lattice", "gravity", "rhop0", "rhopgradient", "hswl", "gamma",
-                             "speedsystem", "coefsound", "speedsound", "coefh", "hdp",
-                             "cflnumber", "h", "b", "massbound", "massfluid"})) {
+                             "speedsystem", "coefsound", "speedsound", "coefh", "hdp", "cflnumber",
+                             "h", "b", "massbound", "massfluid"})) {
         const std::string name = n.name();
+        if (!seen.insert(name).second) {
+            n.fail("duplicate element " + n.tag(), "at most one " + n.tag() + " in <constantsdef>");
+        }
         if (name == "lattice") {
             // Only the cubic lattice (1) exists in BlockSPH; DualSPHysics also has 2 (bcc).
             n.allowAttributes({"bound", "fluid", "value"});
@@ -58,7 +65,8 @@ ConstantsDef readConstants(const XmlNode& node) {
             c.rhop0 = positiveValue(n);
         } else if (name == "rhopgradient") {
             const int g = n.valueInteger();
-            if (g < 1 || g > 3) n.failAttribute("value", "invalid value " + n.text("value"), "1, 2 or 3");
+            if (g < 1 || g > 3)
+                n.failAttribute("value", "invalid value " + n.text("value"), "1, 2 or 3");
             c.rhopgradient = static_cast<RhopGradient>(g);
         } else if (name == "hswl") {
             c.hswl = readAutoValue(n);
@@ -71,11 +79,9 @@ ConstantsDef readConstants(const XmlNode& node) {
         } else if (name == "speedsound") {
             c.speedsound = readAutoValue(n);
         } else if (name == "coefh") {
-            if (coefhNode) n.fail("duplicate element <coefh>", "at most one <coefh>");
             coefhNode = n;
             c.coefh = positiveValue(n);
         } else if (name == "hdp") {
-            if (hdpNode) n.fail("duplicate element <hdp>", "at most one <hdp>");
             hdpNode = n;
             c.hdp = positiveValue(n);
         } else if (name == "cflnumber") {
@@ -91,9 +97,9 @@ ConstantsDef readConstants(const XmlNode& node) {
         }
     }
     if (coefhNode && hdpNode) {
-        hdpNode->fail("both <coefh> (line " + std::to_string(coefhNode->loc().line) +
-                          ") and <hdp> are given",
-                      "only one of them (h = coefh sqrt(dim) dp or h = hdp dp)");
+        hdpNode->fail(
+            "both <coefh> (line " + std::to_string(coefhNode->loc().line) + ") and <hdp> are given",
+            "only one of them (h = coefh sqrt(dim) dp or h = hdp dp)");
     }
     return c;
 }
@@ -103,8 +109,10 @@ MkConfig readMkConfig(const XmlNode& n) {
     MkConfig m;
     m.boundcount = n.integer("boundcount", m.boundcount);
     m.fluidcount = n.integer("fluidcount", m.fluidcount);
-    if (m.boundcount < 0) n.failAttribute("boundcount", "must not be negative", "an integer >= 0");
-    if (m.fluidcount < 0) n.failAttribute("fluidcount", "must not be negative", "an integer >= 0");
+    if (m.boundcount < 0)
+        n.failAttribute("boundcount", "must not be negative", "an integer >= 0");
+    if (m.fluidcount < 0)
+        n.failAttribute("fluidcount", "must not be negative", "an integer >= 0");
     // Global mk values are stored as 16-bit numbers (ParticleSet::mk).
     if (m.globalMkBound(m.boundcount) > kMaxGlobalMk) {
         n.fail("boundcount + fluidcount is too large for 16-bit mk values",
@@ -154,8 +162,10 @@ int readMkbound(const XmlNode& n, const std::string& attr, const MkConfig& mk) {
 
 bool readAnglesInDegrees(const XmlNode& n) {
     const std::string units = n.optText("anglesunits").value_or("degrees");
-    if (units == "degrees") return true;
-    if (units == "radians") return false;
+    if (units == "degrees")
+        return true;
+    if (units == "radians")
+        return false;
     n.failAttribute("anglesunits", "invalid value '" + units + "'", "degrees or radians");
 }
 

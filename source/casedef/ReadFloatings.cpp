@@ -26,7 +26,8 @@ Eigen::Vector3i readDof(const XmlNode& n) {
     for (int k = 0; k < 3; ++k) {
         const char* attr = k == 0 ? "x" : (k == 1 ? "y" : "z");
         const int v = n.integer(attr);
-        if (v != 0 && v != 1) n.failAttribute(attr, "invalid value " + n.text(attr), "0 (locked) or 1 (free)");
+        if (v != 0 && v != 1)
+            n.failAttribute(attr, "invalid value " + n.text(attr), "0 (locked) or 1 (free)");
         dof[k] = v;
     }
     return dof;
@@ -45,7 +46,8 @@ Mat3 readInertiaFull(const XmlNode& n) {
     if ((m - m.transpose()).cwiseAbs().maxCoeff() > kInertiaSymmetryTolerance * scale) {
         n.fail("the inertia tensor is not symmetric", "v12 = v21, v13 = v31, v23 = v32");
     }
-    if (!(m.diagonal().array() > 0).all()) n.fail("the inertia tensor has a non-positive diagonal", "v11, v22, v33 > 0");
+    if (!(m.diagonal().array() > 0).all())
+        n.fail("the inertia tensor has a non-positive diagonal", "v11, v22, v33 > 0");
     return m;
 }
 
@@ -58,14 +60,16 @@ TimeSeries3 readTimeSeries(const XmlNode& n) {
         row.allowAttributes({"time", "x", "y", "z"});
         const double t = row.number("time");
         if (!s.time.empty() && !(t > s.time.back())) {
-            row.failAttribute("time", "times must increase, got " + row.text("time") + " after " +
-                                          std::to_string(s.time.back()),
+            row.failAttribute("time",
+                              "times must increase, got " + row.text("time") + " after " +
+                                  std::to_string(s.time.back()),
                               "strictly increasing times");
         }
         s.time.push_back(t);
         s.value.push_back(row.vec3());
     }
-    if (s.empty()) n.fail("the time series is empty", "at least one <value time x y z/> row");
+    if (s.empty())
+        n.fail("the time series is empty", "at least one <value time x y z/> row");
     return s;
 }
 
@@ -77,7 +81,8 @@ FloatingDef readFloating(const XmlNode& n, const CaseDef& c) {
     if (n.has("rhopbody")) {
         f.rhopbody = n.number("rhopbody");
         if (!(*f.rhopbody > 0)) {
-            n.failAttribute("rhopbody", "density must be positive, got " + n.text("rhopbody"), "a number > 0 (kg/m^3)");
+            n.failAttribute("rhopbody", "density must be positive, got " + n.text("rhopbody"),
+                            "a number > 0 (kg/m^3)");
         }
     }
     f.property = n.optText("property").value_or("");
@@ -88,10 +93,12 @@ FloatingDef readFloating(const XmlNode& n, const CaseDef& c) {
               "angularvel", "linearforce", "angularforce"})) {
         const std::string name = e.name();
         if (name == "massbody") {
-            if (f.massbody) e.fail("duplicate <massbody>", "one <massbody>");
+            if (f.massbody)
+                e.fail("duplicate <massbody>", "one <massbody>");
             f.massbody = e.valueNumber();
             if (!(*f.massbody > 0)) {
-                e.failAttribute("value", "mass must be positive, got " + e.text("value"), "a number > 0 (kg; 2D: kg/m)");
+                e.failAttribute("value", "mass must be positive, got " + e.text("value"),
+                                "a number > 0 (kg; 2D: kg/m)");
             }
         } else if (name == "masspart") {
             // DualSPHysics writes masspart value="distributed_bodymass": the particle mass is
@@ -100,10 +107,12 @@ FloatingDef readFloating(const XmlNode& n, const CaseDef& c) {
         } else if (name == "center") {
             f.center = readVector(e);
         } else if (name == "inertia" || name == "inertiafull") {
-            if (hasInertia) e.fail("inertia given twice", "one <inertia> or <inertiafull>");
+            if (hasInertia)
+                e.fail("inertia given twice", "one <inertia> or <inertiafull>");
             hasInertia = true;
             f.inertia = name == "inertia" ? Mat3(readVector(e).asDiagonal()) : readInertiaFull(e);
-            if (!(f.inertia->diagonal().array() > 0).all()) e.fail("inertia must be positive", "x, y, z > 0 (kg m^2)");
+            if (!(f.inertia->diagonal().array() > 0).all())
+                e.fail("inertia must be positive", "x, y, z > 0 (kg m^2)");
         } else if (name == "linearvelini" || name == "velini") {
             f.linearvelini = readVector(e);
         } else if (name == "angularvelini" || name == "omegaini") {
@@ -122,15 +131,15 @@ FloatingDef readFloating(const XmlNode& n, const CaseDef& c) {
         }
     }
     if (f.massbody && f.rhopbody) {
-        n.fail("both massbody and rhopbody are given", "exactly one of <massbody value> and rhopbody=\"..\"");
+        n.fail("both massbody and rhopbody are given",
+               "exactly one of <massbody value> and rhopbody=\"..\"");
     }
     if (!f.massbody && !f.rhopbody) {
-        n.fail("neither massbody nor rhopbody is given", "exactly one of <massbody value> and rhopbody=\"..\"");
+        n.fail("neither massbody nor rhopbody is given",
+               "exactly one of <massbody value> and rhopbody=\"..\"");
     }
     return f;
 }
-
-std::optional<double> propertyValue(const XmlNode& e) { return e.valueNumber(); }
 
 MaterialProperty readProperty(const XmlNode& n) {
     n.allowAttributes({"name"});
@@ -145,19 +154,24 @@ MaterialProperty readProperty(const XmlNode& n) {
             e.failAttribute("value", "invalid " + name + " " + e.text("value"), expected);
         };
         if (name == "Young_Modulus") {
-            if (!(v > 0)) bad("E > 0 (Pa)");
+            if (!(v > 0))
+                bad("E > 0 (Pa)");
             p.youngModulus = v;
         } else if (name == "PoissonRatio") {
-            if (!(v >= 0 && v < 0.5)) bad("0 <= nu < 0.5");
+            if (!(v >= 0 && v < 0.5))
+                bad("0 <= nu < 0.5");
             p.poissonRatio = v;
         } else if (name == "Restitution_Coefficient") {
-            if (!(v > 0 && v <= 1)) bad("0 < e <= 1");
+            if (!(v > 0 && v <= 1))
+                bad("0 < e <= 1");
             p.restitution = v;
         } else if (name == "Kfric") {
-            if (!(v >= 0)) bad("a friction coefficient >= 0");
+            if (!(v >= 0))
+                bad("a friction coefficient >= 0");
             p.kfric = v;
         } else {
-            if (!(v >= 0)) bad("a friction coefficient >= 0");
+            if (!(v >= 0))
+                bad("a friction coefficient >= 0");
             p.sfric = v;
         }
     }
@@ -181,10 +195,13 @@ std::vector<int> readMkboundList(const XmlNode& n, const MkConfig& mk) {
         const std::optional<long> first = parseInteger(item.substr(0, dash));
         const std::optional<long> last =
             dash == std::string::npos ? first : parseInteger(item.substr(dash + 1));
-        if (!first || !last || *first < 0 || *last < *first || *last > mk.boundcount) bad();
-        for (long k = *first; k <= *last; ++k) out.push_back(static_cast<int>(k));
+        if (!first || !last || *first < 0 || *last < *first || *last > mk.boundcount)
+            bad();
+        for (long k = *first; k <= *last; ++k)
+            out.push_back(static_cast<int>(k));
     }
-    if (out.empty()) bad();
+    if (out.empty())
+        bad();
     return out;
 }
 
@@ -202,7 +219,8 @@ void readPropertyFile(const XmlNode& n, const CaseDef& c, std::vector<MaterialPr
     std::vector<std::string> names;
     std::stringstream ss(path);
     for (std::string item; std::getline(ss, item, '.');) {
-        if (!trim(item).empty()) names.push_back(trim(item));
+        if (!trim(item).empty())
+            names.push_back(trim(item));
     }
     const tinyxml2::XMLElement* e = doc.RootElement();
     if (!names.empty() && e && names.front() == e->Name()) {
@@ -216,7 +234,8 @@ void readPropertyFile(const XmlNode& n, const CaseDef& c, std::vector<MaterialPr
                         "the path of the element holding the <property> elements");
     }
     const XmlNode holder(e, file);
-    for (const XmlNode& p : holder.childrenAmong({"property"})) out.push_back(readProperty(p));
+    for (const XmlNode& p : holder.childrenAmong({"property"}))
+        out.push_back(readProperty(p));
 }
 
 }  // namespace
@@ -228,8 +247,9 @@ std::vector<FloatingDef> readFloatings(const XmlNode& floatings, const CaseDef& 
         FloatingDef f = readFloating(n, c);
         for (const FloatingDef& g : out) {
             if (g.mkbound == f.mkbound) {
-                n.failAttribute("mkbound", "duplicate floating mkbound " + std::to_string(f.mkbound) +
-                                               " (first at line " + std::to_string(g.loc.line) + ")",
+                n.failAttribute("mkbound",
+                                "duplicate floating mkbound " + std::to_string(f.mkbound) +
+                                    " (first at line " + std::to_string(g.loc.line) + ")",
                                 "one <floating> per mkbound");
             }
         }
@@ -249,7 +269,8 @@ Properties readProperties(const XmlNode& properties, const CaseDef& c) {
             readPropertyFile(n, c, out.materials);
         } else {
             n.allowAttributes({});
-            for (const XmlNode& l : n.childrenAmong({"link"})) linkNodes.push_back(l);
+            for (const XmlNode& l : n.childrenAmong({"link"}))
+                linkNodes.push_back(l);
         }
     }
     for (std::size_t i = 0; i < out.materials.size(); ++i) {

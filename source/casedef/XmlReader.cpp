@@ -17,7 +17,9 @@ bool isCommentAttribute(const std::string& name) {
     return name == "comment" || name == "units_comment";
 }
 
-bool isDisabled(const char* name) { return name != nullptr && name[0] == '_'; }
+bool isDisabled(const char* name) {
+    return name != nullptr && name[0] == '_';
+}
 
 }  // namespace
 
@@ -34,7 +36,8 @@ std::vector<std::string> splitFlags(const std::string& text) {
     while (true) {
         const std::size_t bar = text.find('|', start);
         items.push_back(trim(text.substr(start, bar == std::string::npos ? bar : bar - start)));
-        if (bar == std::string::npos) break;
+        if (bar == std::string::npos)
+            break;
         start = bar + 1;
     }
     return items;
@@ -43,8 +46,7 @@ std::vector<std::string> splitFlags(const std::string& text) {
 std::optional<double> parseNumber(const std::string& text) {
     const std::string s = trim(text);
     // strtod also takes "inf", "nan" and hexadecimal floats: a case file never means those.
-    if (s.empty() ||
-        s.find_first_not_of("0123456789+-.eE") != std::string::npos) {
+    if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos) {
         return std::nullopt;
     }
     errno = 0;
@@ -58,25 +60,30 @@ std::optional<double> parseNumber(const std::string& text) {
 
 std::optional<long> parseInteger(const std::string& text) {
     const std::string s = trim(text);
-    if (s.empty() || s.find_first_not_of("0123456789+-") != std::string::npos) return std::nullopt;
+    if (s.empty() || s.find_first_not_of("0123456789+-") != std::string::npos)
+        return std::nullopt;
     errno = 0;
     char* end = nullptr;
     const long value = std::strtol(s.c_str(), &end, 10);
-    if (end != s.c_str() + s.size() || errno == ERANGE) return std::nullopt;
+    if (end != s.c_str() + s.size() || errno == ERANGE)
+        return std::nullopt;
     return value;
 }
 
 std::optional<bool> parseBoolean(const std::string& text) {
     const std::string s = trim(text);
-    if (s == "true" || s == "1") return true;
-    if (s == "false" || s == "0") return false;
+    if (s == "true" || s == "1")
+        return true;
+    if (s == "false" || s == "0")
+        return false;
     return std::nullopt;
 }
 
 std::string joinNames(const std::vector<std::string>& names) {
     std::string out;
     for (const auto& n : names) {
-        if (!out.empty()) out += ", ";
+        if (!out.empty())
+            out += ", ";
         out += n;
     }
     return out;
@@ -102,9 +109,15 @@ void loadXmlFile(tinyxml2::XMLDocument& doc, const std::string& file, const Sour
 XmlNode::XmlNode(const tinyxml2::XMLElement* element, const std::string& file)
     : element_(element), file_(file) {}
 
-std::string XmlNode::name() const { return element_->Name(); }
-std::string XmlNode::tag() const { return "<" + name() + ">"; }
-SourceLocation XmlNode::loc() const { return SourceLocation{file_, element_->GetLineNum()}; }
+std::string XmlNode::name() const {
+    return element_->Name();
+}
+std::string XmlNode::tag() const {
+    return "<" + name() + ">";
+}
+SourceLocation XmlNode::loc() const {
+    return SourceLocation{file_, element_->GetLineNum()};
+}
 
 void XmlNode::fail(const std::string& problem, const std::string& expected) const {
     throw InputError(loc(), tag(), problem, expected);
@@ -118,7 +131,8 @@ void XmlNode::failAttribute(const std::string& attr, const std::string& problem,
 void XmlNode::allowAttributes(const std::vector<std::string>& allowed) const {
     for (const tinyxml2::XMLAttribute* a = element_->FirstAttribute(); a; a = a->Next()) {
         const std::string n = a->Name();
-        if (isCommentAttribute(n)) continue;
+        if (isCommentAttribute(n))
+            continue;
         if (std::find(allowed.begin(), allowed.end(), n) == allowed.end()) {
             fail("unknown attribute '" + n + "'",
                  allowed.empty() ? std::string("no attributes besides comment")
@@ -131,7 +145,8 @@ std::vector<XmlNode> XmlNode::children() const {
     std::vector<XmlNode> out;
     for (const tinyxml2::XMLElement* e = element_->FirstChildElement(); e;
          e = e->NextSiblingElement()) {
-        if (!isDisabled(e->Name())) out.emplace_back(e, file_);
+        if (!isDisabled(e->Name()))
+            out.emplace_back(e, file_);
     }
     return out;
 }
@@ -151,7 +166,8 @@ std::vector<XmlNode> XmlNode::childrenAmong(const std::vector<std::string>& allo
 std::optional<XmlNode> XmlNode::child(const std::string& childName) const {
     std::optional<XmlNode> found;
     for (const XmlNode& c : children()) {
-        if (c.name() != childName) continue;
+        if (c.name() != childName)
+            continue;
         if (found) {
             c.fail("duplicate element " + c.tag() + " (first at line " +
                        std::to_string(found->loc().line) + ")",
@@ -164,7 +180,8 @@ std::optional<XmlNode> XmlNode::child(const std::string& childName) const {
 
 XmlNode XmlNode::requireChild(const std::string& childName) const {
     std::optional<XmlNode> c = child(childName);
-    if (!c) fail("missing required element <" + childName + ">", "a <" + childName + "> child");
+    if (!c)
+        fail("missing required element <" + childName + ">", "a <" + childName + "> child");
     return *c;
 }
 
@@ -174,20 +191,23 @@ bool XmlNode::has(const std::string& attr) const {
 
 std::optional<std::string> XmlNode::optText(const std::string& attr) const {
     const char* v = element_->Attribute(attr.c_str());
-    if (!v) return std::nullopt;
+    if (!v)
+        return std::nullopt;
     return std::string(v);
 }
 
 std::string XmlNode::text(const std::string& attr) const {
     std::optional<std::string> v = optText(attr);
-    if (!v) failAttribute(attr, "missing required attribute '" + attr + "'", "a value for it");
+    if (!v)
+        failAttribute(attr, "missing required attribute '" + attr + "'", "a value for it");
     return *v;
 }
 
 double XmlNode::number(const std::string& attr) const {
     const std::string v = text(attr);
     std::optional<double> d = parseNumber(v);
-    if (!d) failAttribute(attr, "'" + v + "' is not a number", "a decimal number such as 0.5 or 1e-3");
+    if (!d)
+        failAttribute(attr, "'" + v + "' is not a number", "a decimal number such as 0.5 or 1e-3");
     return *d;
 }
 
@@ -209,10 +229,12 @@ int XmlNode::integer(const std::string& attr, int fallback) const {
 }
 
 bool XmlNode::boolean(const std::string& attr, bool fallback) const {
-    if (!has(attr)) return fallback;
+    if (!has(attr))
+        return fallback;
     const std::string v = text(attr);
     std::optional<bool> b = parseBoolean(v);
-    if (!b) failAttribute(attr, "'" + v + "' is not a boolean", "true, false, 1 or 0");
+    if (!b)
+        failAttribute(attr, "'" + v + "' is not a boolean", "true, false, 1 or 0");
     return *b;
 }
 

@@ -34,7 +34,7 @@ void loadXmlFile(tinyxml2::XMLDocument& doc, const std::string& file, const Sour
                  const std::string& element);
 
 class XmlNode {
-public:
+  public:
     XmlNode(const tinyxml2::XMLElement* element, const std::string& file);
 
     std::string name() const;
@@ -76,7 +76,7 @@ public:
     double valueNumber(const std::vector<std::string>& extra = {}) const;
     int valueInteger() const;
 
-private:
+  private:
     const tinyxml2::XMLElement* element_;
     std::string file_;
 };

@@ -9,10 +9,10 @@ namespace blocksph {
 
 struct BodyMassProperties {
     int mkbound = 0;
-    int mk = 0;                 ///< global mk
-    double mass = 0;            ///< kg (2D: kg per metre of width)
-    double massParticle = 0;    ///< kg, mass / particle count (DualSPHysics "masspart")
-    Vec3 center = Vec3::Zero();  ///< m
+    int mk = 0;                   ///< global mk
+    double mass = 0;              ///< kg (2D: kg per metre of width)
+    double massParticle = 0;      ///< kg, mass / particle count (DualSPHysics "masspart")
+    Vec3 center = Vec3::Zero();   ///< m
     Mat3 inertia = Mat3::Zero();  ///< kg m^2 about center, world axes at t = 0 (2D: per metre)
     bool centerGiven = false;     ///< center came from the XML, not from the particles
     bool inertiaGiven = false;    ///< inertia came from the XML, not from the particles

@@ -6,11 +6,14 @@ namespace {
 std::string formatMessage(const SourceLocation& where, const std::string& element,
                           const std::string& problem, const std::string& expected) {
     std::string msg = where.file.empty() ? std::string("<input>") : where.file;
-    if (where.line > 0) msg += ":" + std::to_string(where.line);
+    if (where.line > 0)
+        msg += ":" + std::to_string(where.line);
     msg += ": error: ";
-    if (!element.empty()) msg += element + ": ";
+    if (!element.empty())
+        msg += element + ": ";
     msg += problem;
-    if (!expected.empty()) msg += " (expected " + expected + ")";
+    if (!expected.empty())
+        msg += " (expected " + expected + ")";
     return msg;
 }
 

@@ -15,7 +15,7 @@ struct SourceLocation {
 };
 
 class InputError : public std::runtime_error {
-public:
+  public:
     /// @param where    file and line of the offending element (line 0: whole file)
     /// @param element  element or item name, e.g. "<drawbox>" or "parameter TimeMax"
     /// @param problem  what is wrong, e.g. "dp must be positive, got -0.01"
@@ -28,7 +28,7 @@ public:
     const std::string& problem() const { return problem_; }
     const std::string& expected() const { return expected_; }
 
-private:
+  private:
     SourceLocation where_;
     std::string element_;
     std::string problem_;

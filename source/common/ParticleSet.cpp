@@ -4,10 +4,14 @@ namespace blocksph {
 
 const char* toString(ParticleType t) {
     switch (t) {
-        case ParticleType::Fixed: return "fixed";
-        case ParticleType::Moving: return "moving";
-        case ParticleType::Floating: return "floating";
-        case ParticleType::Fluid: return "fluid";
+        case ParticleType::Fixed:
+            return "fixed";
+        case ParticleType::Moving:
+            return "moving";
+        case ParticleType::Floating:
+            return "floating";
+        case ParticleType::Fluid:
+            return "fluid";
     }
     return "unknown";
 }

@@ -36,8 +36,8 @@ struct ParticleSet {
 /// one block). Used by the resolved case and the particle file header.
 struct MkBlock {
     ParticleType type = ParticleType::Fixed;
-    int mkLocal = 0;   ///< mkbound (boundaries) or mkfluid (fluid), as written in the XML
-    int mk = 0;        ///< global mk
+    int mkLocal = 0;  ///< mkbound (boundaries) or mkfluid (fluid), as written in the XML
+    int mk = 0;       ///< global mk
     std::uint32_t begin = 0;
     std::uint32_t count = 0;
 };

@@ -2,6 +2,7 @@
 // Vector types shared by every component. Positions are double (DEM overlaps need them, see
 // DESIGN.md "Positions in double"); per-particle velocities and normals are float.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace blocksph {
 

@@ -38,15 +38,18 @@ casedef::GeneratedExtent extentOf(const ParticleSet& p) {
             e.fluidZMax = std::max(e.fluidZMax, z);
         }
     }
-    if (p.size() == 0) e.allZMin = e.allZMax = 0;
-    if (!e.anyFluid) e.fluidZMin = e.fluidZMax = 0;
+    if (p.size() == 0)
+        e.allZMin = e.allZMax = 0;
+    if (!e.anyFluid)
+        e.fluidZMin = e.fluidZMax = 0;
     return e;
 }
 
 std::vector<int> mkboundsWithParticles(const std::vector<MkBlock>& blocks) {
     std::vector<int> mks;
     for (const MkBlock& b : blocks) {
-        if (b.type != ParticleType::Fluid && b.count > 0) mks.push_back(b.mkLocal);
+        if (b.type != ParticleType::Fluid && b.count > 0)
+            mks.push_back(b.mkLocal);
     }
     return mks;
 }
@@ -54,12 +57,19 @@ std::vector<int> mkboundsWithParticles(const std::vector<MkBlock>& blocks) {
 void setMasses(ParticleSet& p, const ResolvedConstants& k,
                const std::vector<BodyMassProperties>& bodies) {
     std::unordered_map<int, float> floatingMass;
-    for (const BodyMassProperties& b : bodies) floatingMass[b.mk] = static_cast<float>(b.massParticle);
+    for (const BodyMassProperties& b : bodies)
+        floatingMass[b.mk] = static_cast<float>(b.massParticle);
     for (std::size_t i = 0; i < p.size(); ++i) {
         switch (p.type[i]) {
-            case ParticleType::Fluid: p.mass[i] = static_cast<float>(k.massfluid); break;
-            case ParticleType::Floating: p.mass[i] = floatingMass.at(p.mk[i]); break;
-            default: p.mass[i] = static_cast<float>(k.massbound); break;
+            case ParticleType::Fluid:
+                p.mass[i] = static_cast<float>(k.massfluid);
+                break;
+            case ParticleType::Floating:
+                p.mass[i] = floatingMass.at(p.mk[i]);
+                break;
+            default:
+                p.mass[i] = static_cast<float>(k.massbound);
+                break;
         }
     }
 }
@@ -69,9 +79,11 @@ void setInitialVelocity(ParticleSet& p, const CaseDef& c, const std::vector<MkBl
                         const std::vector<BodyMassProperties>& bodies) {
     for (const BodyMassProperties& b : bodies) {
         const casedef::FloatingDef* f = c.floating(b.mkbound);
-        if (f == nullptr) continue;
+        if (f == nullptr)
+            continue;
         for (const MkBlock& blk : blocks) {
-            if (blk.mk != b.mk) continue;
+            if (blk.mk != b.mk)
+                continue;
             for (std::uint32_t i = blk.begin; i < blk.begin + blk.count; ++i) {
                 const Vec3 v = f->linearvelini + f->angularvelini.cross(p.pos[i] - b.center);
                 p.vel[i] = v.cast<float>();
@@ -84,7 +96,8 @@ std::vector<BodyMassProperties> computeBodies(const ParticleSet& p, const CaseDe
                                               const std::vector<MkBlock>& blocks) {
     std::vector<BodyMassProperties> bodies;
     for (const MkBlock& blk : blocks) {
-        if (blk.type != ParticleType::Floating) continue;
+        if (blk.type != ParticleType::Floating)
+            continue;
         const casedef::FloatingDef* f = c.floating(blk.mkLocal);
         rigid::MassInput in;
         in.mkbound = blk.mkLocal;
@@ -104,10 +117,14 @@ std::vector<BodyMassProperties> computeBodies(const ParticleSet& p, const CaseDe
 double domainBound(const casedef::DomainBound& b, double defaultValue, double extent) {
     using Mode = casedef::DomainBound::Mode;
     switch (b.mode) {
-        case Mode::Default: return defaultValue;
-        case Mode::Value: return b.value;
-        case Mode::DefaultPlus: return defaultValue + b.value;
-        case Mode::DefaultPercent: return defaultValue + b.value / 100.0 * extent;
+        case Mode::Default:
+            return defaultValue;
+        case Mode::Value:
+            return b.value;
+        case Mode::DefaultPlus:
+            return defaultValue + b.value;
+        case Mode::DefaultPercent:
+            return defaultValue + b.value / 100.0 * extent;
     }
     return defaultValue;
 }
@@ -149,16 +166,19 @@ void setInitialDensity(ParticleSet& p, const ResolvedConstants& k,
     std::unordered_map<long long, double> columnTop;
     double maxTop = std::numeric_limits<double>::lowest();
     for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.type[i] != ParticleType::Fluid) continue;
+        if (p.type[i] != ParticleType::Fluid)
+            continue;
         auto [it, inserted] = columnTop.try_emplace(columnKey(p.pos[i]), p.pos[i].z());
-        if (!inserted) it->second = std::max(it->second, p.pos[i].z());
+        if (!inserted)
+            it->second = std::max(it->second, p.pos[i].z());
         maxTop = std::max(maxTop, p.pos[i].z());
     }
     for (std::size_t i = 0; i < p.size(); ++i) {
         double rho = k.rhop0;
         if (p.type[i] == ParticleType::Fluid) {
             switch (k.rhopgradient) {
-                case casedef::RhopGradient::Uniform: break;
+                case casedef::RhopGradient::Uniform:
+                    break;
                 case casedef::RhopGradient::WaterColumn:
                     rho = hydrostatic(columnTop.at(columnKey(p.pos[i])) + surfaceAboveTopParticle -
                                       p.pos[i].z());
@@ -209,10 +229,18 @@ BuiltCase buildCase(CaseDef c, const BuildOptions& options) {
     r.np = static_cast<std::uint32_t>(p.size());
     for (const MkBlock& b : r.blocks) {
         switch (b.type) {
-            case ParticleType::Fixed: r.nfixed += b.count; break;
-            case ParticleType::Moving: r.nmoving += b.count; break;
-            case ParticleType::Floating: r.nfloating += b.count; break;
-            case ParticleType::Fluid: r.nfluid += b.count; break;
+            case ParticleType::Fixed:
+                r.nfixed += b.count;
+                break;
+            case ParticleType::Moving:
+                r.nmoving += b.count;
+                break;
+            case ParticleType::Floating:
+                r.nfloating += b.count;
+                break;
+            case ParticleType::Fluid:
+                r.nfluid += b.count;
+                break;
         }
     }
     resolveDomain(p, c.parameters, r.domainMin, r.domainMax);
@@ -252,7 +280,8 @@ std::vector<std::string> writeCase(const BuiltCase& built, const std::string& ou
             written.push_back(path);
         }
         for (const ShapeExport& s : built.shapes) {
-            const std::string path = outPrefix + "_" + (s.name.empty() ? "Shapes" : s.name) + ".vtp";
+            const std::string path =
+                outPrefix + "_" + (s.name.empty() ? "Shapes" : s.name) + ".vtp";
             io::writeVtpMesh(path, s.mesh.points, s.mesh.lines, s.mesh.triangles, s.mesh.mk);
             written.push_back(path);
         }

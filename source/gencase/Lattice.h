@@ -24,7 +24,7 @@ struct IndexBox {
 };
 
 class Lattice {
-public:
+  public:
     /// Throws InputError at the <definition> when dp <= 0 or the domain holds no node.
     explicit Lattice(const casedef::GeometryDefinition& def);
 
@@ -59,7 +59,7 @@ public:
         return (ijk.array() >= 0).all() && (ijk.array() < n_.array()).all();
     }
 
-private:
+  private:
     double dp_ = 0;
     bool is2D_ = false;
     Vec3 origin_ = Vec3::Zero();  ///< position of local node (0, 0, 0)
@@ -74,7 +74,7 @@ constexpr NodeCode kEmptyNode = 0;
 /// Which drawn shape created each boundary node (0 = none), stored sparsely in chunks that are
 /// allocated only where boundary shapes draw: fluid-only regions cost nothing.
 class ShapeIdMap {
-public:
+  public:
     static constexpr std::size_t kChunk = 4096;
     explicit ShapeIdMap(std::size_t nodes) : chunks_((nodes + kChunk - 1) / kChunk) {}
     /// Allocates the chunks covering [first, last]; call before writing in parallel.
@@ -91,7 +91,7 @@ public:
         }
     }
 
-private:
+  private:
     std::vector<std::unique_ptr<std::uint32_t[]>> chunks_;
 };
 

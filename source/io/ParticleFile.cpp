@@ -21,7 +21,6 @@ constexpr std::array<char, 8> kEndMagic = {'B', 'S', 'P', 'H', 'E', 'N', 'D', '\
 constexpr std::uint32_t kByteOrderMark = 0x01020304u;
 constexpr std::uint32_t kByteOrderMarkSwapped = 0x04030201u;
 constexpr std::size_t kTagSize = 16;
-constexpr std::uint64_t kFnv1a64Prime = 0x100000001b3ULL;
 constexpr std::uint8_t kLastTypeCode = static_cast<std::uint8_t>(ParticleType::Fluid);
 
 // The in-memory element types are written as they are: check that they have no padding.
@@ -104,7 +103,7 @@ class ChecksummedWriter {
         if (size == 0)
             return;
         out_.write(static_cast<const char*>(bytes), static_cast<std::streamsize>(size));
-        hash_ = fnv1a64(bytes, size, hash_);
+        hash_ = crc64xz(bytes, size, hash_);
     }
     template <class T>
     void putValue(const T& value) {
@@ -114,7 +113,7 @@ class ChecksummedWriter {
 
   private:
     std::ostream& out_;
-    std::uint64_t hash_ = kFnv1a64OffsetBasis;
+    std::uint64_t hash_ = 0;
 };
 
 /// Reads the file piece by piece, checking every read against the file size (so a truncated
@@ -160,7 +159,7 @@ class ChecksummedReader {
         if (!in_)
             fail("read error at offset " + std::to_string(offset_) + " (" + what + ")");
         if (checksummed)
-            hash_ = fnv1a64(dst, size, hash_);
+            hash_ = crc64xz(dst, size, hash_);
         offset_ += size;
     }
     template <class T>
@@ -175,7 +174,7 @@ class ChecksummedReader {
     std::ifstream in_;
     std::uint64_t size_ = 0;
     std::uint64_t offset_ = 0;
-    std::uint64_t hash_ = kFnv1a64OffsetBasis;
+    std::uint64_t hash_ = 0;
 };
 
 std::string printableTag(const std::array<char, kTagSize>& tag) {
@@ -192,15 +191,51 @@ std::string printableTag(const std::array<char, kTagSize>& tag) {
     return s;
 }
 
+/// CRC-64/XZ lookup tables: [0] the classic byte table of the reflected polynomial, [k] the
+/// effect of a byte followed by k zero bytes (for slicing-by-8).
+constexpr std::uint64_t kCrc64ReflectedPolynomial = 0xC96C5795D7870F42ULL;
+using Crc64Tables = std::array<std::array<std::uint64_t, 256>, 8>;
+Crc64Tables makeCrc64Tables() {
+    Crc64Tables t{};
+    for (std::uint64_t i = 0; i < 256; ++i) {
+        std::uint64_t crc = i;
+        for (int bit = 0; bit < 8; ++bit) {
+            crc = (crc & 1) ? (crc >> 1) ^ kCrc64ReflectedPolynomial : crc >> 1;
+        }
+        t[0][i] = crc;
+    }
+    for (std::size_t k = 1; k < t.size(); ++k) {
+        for (std::size_t i = 0; i < 256; ++i) {
+            t[k][i] = (t[k - 1][i] >> 8) ^ t[0][t[k - 1][i] & 0xff];
+        }
+    }
+    return t;
+}
+
 }  // namespace
 
-std::uint64_t fnv1a64(const void* bytes, std::size_t size, std::uint64_t hash) {
+std::uint64_t crc64xz(const void* bytes, std::size_t size, std::uint64_t crc) {
+    // Slicing-by-8 (eight bytes per step through eight tables): byte-at-a-time CRC or FNV-1a runs
+    // at under 1 GB/s, and the checksum must not dominate reading 10 million particles (750 MB).
+    static const Crc64Tables tables = makeCrc64Tables();
     const auto* b = static_cast<const unsigned char*>(bytes);
-    for (std::size_t i = 0; i < size; ++i) {
-        hash ^= b[i];
-        hash *= kFnv1a64Prime;
+    crc = ~crc;
+    constexpr std::size_t kSlice = 8;
+    while (size >= kSlice) {
+        std::uint64_t word = 0;  // little-endian load, independent of the host's byte order
+        for (std::size_t k = 0; k < kSlice; ++k)
+            word |= std::uint64_t{b[k]} << (8 * k);
+        crc ^= word;
+        crc = tables[7][crc & 0xff] ^ tables[6][(crc >> 8) & 0xff] ^ tables[5][(crc >> 16) & 0xff] ^
+              tables[4][(crc >> 24) & 0xff] ^ tables[3][(crc >> 32) & 0xff] ^
+              tables[2][(crc >> 40) & 0xff] ^ tables[1][(crc >> 48) & 0xff] ^ tables[0][crc >> 56];
+        b += kSlice;
+        size -= kSlice;
     }
-    return hash;
+    for (std::size_t i = 0; i < size; ++i) {
+        crc = tables[0][(crc ^ b[i]) & 0xff] ^ (crc >> 8);
+    }
+    return ~crc;
 }
 
 void writeParticleFile(const std::string& path, const ParticleSet& particles) {
@@ -300,8 +335,8 @@ ParticleSet readParticleFile(const std::string& path) {
     const std::uint64_t computed = r.hash();
     const auto stored = r.getValue<std::uint64_t>("checksum", false);
     if (stored != computed) {
-        r.fail("checksum mismatch (the file is corrupt): stored FNV-1a 64 " +
-                   std::to_string(stored) + ", computed " + std::to_string(computed),
+        r.fail("checksum mismatch (the file is corrupt): stored CRC-64 " + std::to_string(stored) +
+                   ", computed " + std::to_string(computed),
                "an intact file; regenerate it");
     }
     std::array<char, kEndMagic.size()> endMagic{};

@@ -20,10 +20,10 @@ void writeParticleFile(const std::string& path, const ParticleSet& particles);
 /// version or byte order, counts that do not match the size, checksum mismatch).
 ParticleSet readParticleFile(const std::string& path);
 
-/// The file's checksum: FNV-1a 64 (offset basis 0xcbf29ce484222325, prime 0x100000001b3) over
-/// bytes, continued from hash (pass the previous result to checksum a file piece by piece).
-inline constexpr std::uint64_t kFnv1a64OffsetBasis = 0xcbf29ce484222325ULL;
-std::uint64_t fnv1a64(const void* bytes, std::size_t size,
-                      std::uint64_t hash = kFnv1a64OffsetBasis);
+/// The file's checksum: CRC-64/XZ (also called CRC-64/GO-ECMA: ECMA-182 polynomial
+/// 0x42F0E1EBA9EA3693 reflected, initial value and final XOR all ones; check value of "123456789"
+/// 0x995DC9BBDF1939FA). crc continues a previous result, zlib style: crc64xz(b, n2,
+/// crc64xz(a, n1)) equals the CRC of a followed by b; start with 0.
+std::uint64_t crc64xz(const void* bytes, std::size_t size, std::uint64_t crc = 0);
 
 }  // namespace blocksph::io

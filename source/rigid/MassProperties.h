@@ -11,10 +11,10 @@ namespace blocksph::rigid {
 struct MassInput {
     int mkbound = 0;
     int mk = 0;
-    std::optional<double> massbody;   ///< kg; else rhopbody * count * dp^d
-    std::optional<double> rhopbody;   ///< kg/m^3
-    std::optional<Vec3> center;       ///< else the mean particle position
-    std::optional<Mat3> inertia;      ///< else from the particles
+    std::optional<double> massbody;  ///< kg; else rhopbody * count * dp^d
+    std::optional<double> rhopbody;  ///< kg/m^3
+    std::optional<Vec3> center;      ///< else the mean particle position
+    std::optional<Mat3> inertia;     ///< else from the particles
     double dp = 0;
     bool is2D = false;
 };

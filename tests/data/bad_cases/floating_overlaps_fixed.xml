@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- expect: line=41; text=overlap -->
+<!-- expect: line=32; text=overlap -->
 <case>
     <casedef>
         <constantsdef>

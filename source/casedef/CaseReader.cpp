@@ -1,0 +1,150 @@
+#include "casedef/CaseReader.h"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "casedef/ReadSections.h"
+
+namespace blocksph::casedef {
+namespace {
+
+/// Checks that need several sections: property names exist, an mkbound is not both floating and
+/// moving.
+void crossCheck(const CaseDef& c) {
+    const auto knownProperty = [&](const std::string& name) {
+        return std::any_of(c.properties.materials.begin(), c.properties.materials.end(),
+                           [&](const MaterialProperty& m) { return m.name == name; });
+    };
+    std::vector<std::string> names;
+    for (const MaterialProperty& m : c.properties.materials)
+        names.push_back(m.name);
+    const std::string expected = names.empty()
+                                     ? std::string("a <property name> defined in <properties>")
+                                     : "one of: " + joinNames(names);
+    for (const FloatingDef& f : c.floatings) {
+        if (!f.property.empty() && !knownProperty(f.property)) {
+            throw InputError(f.loc, "<floating> attribute 'property'",
+                             "unknown property '" + f.property + "'", expected);
+        }
+        for (const MotionObject& m : c.motions) {
+            if (m.mkbound == f.mkbound) {
+                throw InputError(m.loc, "<objreal>",
+                                 "mkbound " + std::to_string(f.mkbound) + " is floating (line " +
+                                     std::to_string(f.loc.line) +
+                                     ") and cannot also have an imposed motion",
+                                 "a motion only for fixed-shape moving boundaries");
+            }
+        }
+        for (const PistonDef& p : c.pistons) {
+            if (p.mkbound == f.mkbound) {
+                throw InputError(p.loc, "<piston>",
+                                 "mkbound " + std::to_string(f.mkbound) + " is floating",
+                                 "a non-floating mkbound for the paddle");
+            }
+        }
+    }
+    for (const PropertyLink& l : c.properties.links) {
+        if (!knownProperty(l.property)) {
+            throw InputError(l.loc, "<link> attribute 'property'",
+                             "unknown property '" + l.property + "'", expected);
+        }
+    }
+}
+
+const std::vector<std::string> kUnsupportedCasedef = {"initials", "normals"};
+
+}  // namespace
+
+CaseDef readCase(const std::string& xmlFile) {
+    tinyxml2::XMLDocument doc;
+    loadXmlFile(doc, xmlFile, SourceLocation{xmlFile, 0}, "case file");
+    CaseDef c;
+    c.file = xmlFile;
+    c.dir = std::filesystem::path(xmlFile).parent_path().string();
+    if (c.dir.empty())
+        c.dir = ".";
+
+    const tinyxml2::XMLElement* rootElement = doc.RootElement();
+    if (!rootElement || std::string(rootElement->Name()) != "case") {
+        throw InputError(SourceLocation{xmlFile, rootElement ? rootElement->GetLineNum() : 0},
+                         rootElement ? "<" + std::string(rootElement->Name()) + ">" : "XML",
+                         "the root element is not <case>", "<case> as the root element");
+    }
+    const XmlNode root(rootElement, xmlFile);
+    root.allowAttributes({});
+    root.childrenAmong({"casedef", "execution"});
+    const XmlNode casedef = root.requireChild("casedef");
+    casedef.allowAttributes({});
+    for (const XmlNode& n : casedef.children()) {
+        if (std::find(kUnsupportedCasedef.begin(), kUnsupportedCasedef.end(), n.name()) !=
+            kUnsupportedCasedef.end()) {
+            n.fail(n.tag() + " is not supported by BlockSPH",
+                   "constantsdef, mkconfig, geometry, floatings, properties, motion");
+        }
+    }
+    casedef.childrenAmong(
+        {"constantsdef", "mkconfig", "geometry", "floatings", "properties", "motion"});
+
+    if (auto n = casedef.child("constantsdef")) {
+        c.constants = readConstants(*n);
+    } else {
+        c.constants.loc = casedef.loc();
+    }
+    if (auto n = casedef.child("mkconfig"))
+        c.mkconfig = readMkConfig(*n);
+    const XmlNode geometry = casedef.requireChild("geometry");
+    geometry.allowAttributes({});
+    geometry.childrenAmong({"definition", "commands"});
+    c.definition = readDefinition(geometry.requireChild("definition"));
+    c.commands = readCommands(geometry.requireChild("commands"), c);
+    if (auto n = casedef.child("floatings"))
+        c.floatings = readFloatings(*n, c);
+    if (auto n = casedef.child("properties"))
+        c.properties = readProperties(*n, c);
+    if (auto n = casedef.child("motion"))
+        c.motions = readMotion(*n, c);
+    readExecution(root.requireChild("execution"), c);
+    crossCheck(c);
+    return c;
+}
+
+void checkMksHaveParticles(const CaseDef& c, const std::vector<int>& mkboundsWithParticles) {
+    const auto present = [&](int mk) {
+        return std::find(mkboundsWithParticles.begin(), mkboundsWithParticles.end(), mk) !=
+               mkboundsWithParticles.end();
+    };
+    const std::string expected = "an mkbound that the geometry commands fill with particles";
+    for (const FloatingDef& f : c.floatings) {
+        if (!present(f.mkbound)) {
+            throw InputError(f.loc, "<floating>",
+                             "floating mkbound " + std::to_string(f.mkbound) + " has no particles",
+                             expected);
+        }
+    }
+    for (const PropertyLink& l : c.properties.links) {
+        for (int mk : l.mkbounds) {
+            if (!present(mk)) {
+                throw InputError(l.loc, "<link>",
+                                 "mkbound " + std::to_string(mk) + " has no particles", expected);
+            }
+        }
+    }
+    for (const MotionObject& m : c.motions) {
+        if (!present(m.mkbound)) {
+            throw InputError(m.loc, "<objreal>",
+                             "moving mkbound " + std::to_string(m.mkbound) + " has no particles",
+                             expected);
+        }
+    }
+    for (const PistonDef& p : c.pistons) {
+        if (!present(p.mkbound)) {
+            throw InputError(p.loc, "<piston>",
+                             "paddle mkbound " + std::to_string(p.mkbound) + " has no particles",
+                             expected);
+        }
+    }
+}
+
+}  // namespace blocksph::casedef
