@@ -3,6 +3,7 @@
 geometric surface normals of boundary particles as arrows (and the estimated ones with --estimated).
 
 usage: /usr/bin/python3 tools/plot_particles.py CASE.bsp OUT.png [--estimated] [--max-arrows N]
+                                                [--zoom XMIN XMAX ZMIN ZMAX]
 """
 import argparse
 import os
@@ -25,7 +26,8 @@ def main():
     ap.add_argument("particles")
     ap.add_argument("png")
     ap.add_argument("--estimated", action="store_true", help="draw the estimated normals too")
-    ap.add_argument("--max-arrows", type=int, default=3000)
+    ap.add_argument("--max-arrows", type=int, default=400)
+    ap.add_argument("--zoom", type=float, nargs=4, metavar=("XMIN", "XMAX", "ZMIN", "ZMAX"))
     a = ap.parse_args()
 
     p = read_bsp(a.particles)
@@ -38,18 +40,27 @@ def main():
         if sel.any():
             ax.scatter(pos[sel, 0], pos[sel, 2], s=size, c=COLOURS[t], label=f"{name} ({sel.sum()})",
                        linewidths=0)
-    bound = np.flatnonzero(typ != 3)
+    inside = np.ones(n, dtype=bool)
+    if a.zoom:
+        x0, x1, z0, z1 = a.zoom
+        inside = (pos[:, 0] >= x0) & (pos[:, 0] <= x1) & (pos[:, 2] >= z0) & (pos[:, 2] <= z1)
+    # Arrows only where a surface normal is defined, subsampled to stay readable.
+    bound = np.flatnonzero((typ != 3) & inside & (np.abs(p["normal"]).sum(axis=1) > 0))
     if bound.size:
         step = max(1, bound.size // a.max_arrows)
         b = bound[::step]
-        span = np.ptp(pos[:, [0, 2]], axis=0).max()
-        scale = 1.0 / (0.03 * span) if span > 0 else 1.0
+        view = pos[inside][:, [0, 2]]
+        span = np.ptp(view, axis=0).max() if len(view) else 1.0
+        scale = 1.0 / (0.04 * span) if span > 0 else 1.0
         ax.quiver(pos[b, 0], pos[b, 2], p["normal"][b, 0], p["normal"][b, 2], color="k",
                   angles="xy", scale_units="xy", scale=scale, width=0.0015, label="normal (geometric)")
         if a.estimated:
             ax.quiver(pos[b, 0], pos[b, 2], p["normalest"][b, 0], p["normalest"][b, 2],
                       color="tab:green", angles="xy", scale_units="xy", scale=scale, width=0.0015,
                       label="normal (estimated)")
+    if a.zoom:
+        ax.set_xlim(a.zoom[0], a.zoom[1])
+        ax.set_ylim(a.zoom[2], a.zoom[3])
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("z [m]")

@@ -34,6 +34,10 @@ constexpr double kAxisTolerance = 1e-9;
 /// at 1..kMaterialReach dp on each side, fluid and floating particles at 1..kFluidReach dp.
 constexpr int kMaterialReach = 2;
 constexpr int kFluidReach = 4;
+/// Centre of the first layer a carver leaves, in dp from its surface (see withCarvedSurfaces).
+constexpr double kCarvedLayerCentre = 1.0;
+/// Central-difference step for signed-distance gradients, in dp.
+constexpr double kGradientStep = 1e-3;
 
 /// One shape drawn with a boundary mk: kept for normals and the orientation rule.
 struct DrawnShape {
@@ -44,6 +48,15 @@ struct DrawnShape {
     NormalSide side = NormalSide::Auto;
     double sign = 1;  ///< +1 outward, -1 inward (resolved after generation)
     Vec3 lo, hi;      ///< bounds
+};
+
+/// A shape drawn with setmkvoid and an interior: it carves the boundary shapes drawn before it,
+/// and the nodes it leaves behind get a surface facing into the carved space (the common
+/// DualSPHysics pattern "draw a solid, then carve the inside", notes §10.2).
+struct Carver {
+    std::unique_ptr<Shape> shape;
+    std::uint32_t carvesBelow = 0;  ///< carves boundary shapes with id < carvesBelow
+    Vec3 lo, hi;
 };
 
 enum class Material { None, Fluid, Bound, Void };
@@ -646,6 +659,9 @@ class Executor {
         }
         if (boundary) {
             shapes_.back().shape = std::move(shape);
+        } else if (material_ == Material::Void && wantSolid) {
+            carvers_.push_back(
+                Carver{std::move(shape), static_cast<std::uint32_t>(shapes_.size()), lo, hi});
         }
     }
 
@@ -887,8 +903,72 @@ class Executor {
             } else if (it != byMk.end()) {
                 normal = combinedNormal(p, own, it->second, tol, far);
             }
+            if (own != 0 && !carvers_.empty()) {
+                normal = withCarvedSurfaces(p, own, normal, tol, far);
+            }
             ps.normalGeometric[pi] = normal.cast<float>();
         }
+    }
+
+    /// The surfaces left by carving (void shapes drawn after the node's own shape). A carver
+    /// removes the nodes with s_void < dp/2, so the first surviving layer lies in the band
+    /// dp/2 <= s_void < 3dp/2, centred on s_void = dp: the carved surface is at |s_void - dp| in
+    /// the terms used for drawn faces (whose surface layer is centred on s = 0). The nearest
+    /// surface wins: a carved surface nearer than the node's own surface (by more than tol) gives
+    /// the normal pointing into the carved space; carved and own surfaces within tol of each
+    /// other (an edge where a cut meets the original face) give the bisector.
+    Vec3 withCarvedSurfaces(const Vec3& p, std::uint32_t own, const Vec3& ownNormal, double tol,
+                            double far) const {
+        FaceNormals carved;
+        double nearest = std::numeric_limits<double>::max();
+        std::vector<std::pair<double, const Carver*>> near;
+        for (const Carver& cv : carvers_) {
+            if (cv.carvesBelow <= own || (p.array() < cv.lo.array() - far).any() ||
+                (p.array() > cv.hi.array() + far).any()) {
+                continue;
+            }
+            const double d = std::abs(cv.shape->signedDistance(p) - kCarvedLayerCentre * dp_);
+            if (d <= far) {
+                near.emplace_back(d, &cv);
+                nearest = std::min(nearest, d);
+            }
+        }
+        if (near.empty()) {
+            return ownNormal;
+        }
+        for (const auto& [d, cv] : near) {
+            if (d > nearest + tol) {
+                continue;
+            }
+            // The gradient of the carver's signed distance (not its nearest faces): beyond a
+            // corner of the carver the surface seen by p is the corner, not both faces.
+            carved.add(-distanceGradient(*cv->shape, p));  // into the carved (open) space
+        }
+        const Vec3 cut = carved.bisector();
+        const double ownDistance = std::abs(shapes_[own].shape->signedDistance(p));
+        if (cut.isZero() || nearest > ownDistance + tol) {
+            return ownNormal;
+        }
+        if (nearest + tol < ownDistance || ownNormal.isZero() || ownNormal.dot(cut) < -0.5) {
+            return cut;
+        }
+        return (cut + ownNormal).normalized();
+    }
+
+    /// Unit gradient of a shape's signed distance by central differences.
+    Vec3 distanceGradient(const Shape& shape, const Vec3& p) const {
+        const double step = kGradientStep * dp_;
+        Vec3 g;
+        for (int a = 0; a < 3; ++a) {
+            if (a == 1 && lat_.is2D()) {
+                g[a] = 0;
+                continue;
+            }
+            Vec3 e = Vec3::Zero();
+            e[a] = step;
+            g[a] = shape.signedDistance(p + e) - shape.signedDistance(p - e);
+        }
+        return g.norm() > 0 ? Vec3(g.normalized()) : Vec3::Zero();
     }
 
     /// Own shape's faces plus the faces of the other same-mk shapes whose surface passes within
@@ -956,6 +1036,7 @@ class Executor {
     Lattice lat_;
     std::vector<NodeCode> codes_;
     ShapeIdMap ids_;
+    std::vector<Carver> carvers_;
     double dp_;
     std::vector<DrawnShape> shapes_;
     SourceLocation loc_;

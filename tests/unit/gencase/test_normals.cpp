@@ -294,3 +294,82 @@ TEST(GencaseOrientation, NormalSideFromTheCommand) {
 
 }  // namespace
 }  // namespace blocksph::gencase
+
+namespace blocksph::gencase {
+namespace {
+
+using namespace casedef;
+using testing::angleDeg;
+using testing::CaseBuilder;
+
+CmdDrawCylinder disc2D(double radius) {
+    CmdDrawCylinder cyl;
+    cyl.radius = radius;
+    cyl.p1 = Vec3(0, -1, 0);
+    cyl.p2 = Vec3(0, 1, 0);
+    return cyl;
+}
+
+TEST(GencaseCarvedNormals, RingCarvedFromADiscFacesTheCarvedSpace) {
+    // The BallBowl2D pattern: a solid disc of radius R + 2.5 dp carved by a void disc of radius
+    // R - dp/2. The inner layer (R <= r < R + dp) must face the centre (the open space), within
+    // 2 deg of the exact radial direction; the outer layer faces outwards.
+    const double dp = 0.01, R = 0.2;
+    CaseBuilder b(dp, Vec3(-0.3, 0, -0.3), Vec3(0.3, 0, 0.3));
+    b.mode(DrawMode::Full).bound(0).add(disc2D(R + 2.5 * dp));
+    b.add(CmdSetMkVoid{}).add(disc2D(R - 0.5 * dp));
+    const auto g = b.run();
+    int inner = 0, outer = 0;
+    for (std::size_t i = 0; i < g.particles.size(); ++i) {
+        const Vec3& p = g.particles.pos[i];
+        const Vec3 n = g.particles.normalGeometric[i].cast<double>();
+        const double r = p.norm();
+        ASSERT_GE(r, R - 1e-9);
+        if (r < R + dp) {
+            EXPECT_LT(angleDeg(n, -p), 2.0) << p.transpose();
+            ++inner;
+        } else if (r >= R + 2.5 * dp - dp / 2) {
+            EXPECT_LT(angleDeg(n, p), 2.0) << p.transpose();
+            ++outer;
+        }
+    }
+    EXPECT_GT(inner, 100);
+    EXPECT_GT(outer, 100);
+}
+
+TEST(GencaseCarvedNormals, TankCarvedFromASolidBlock) {
+    // Outer solid box carved by a void box: the inner floor faces up and the inner walls face the
+    // inside, exactly (lattice-aligned faces); the inner bottom corners (concave) and the inner
+    // top edges of the walls (convex: the wall top meets the carved side) give the bisector.
+    const double dp = 0.01;
+    CaseBuilder b(dp, Vec3(-0.05, 0, -0.05), Vec3(0.65, 0, 0.65));
+    b.mode(DrawMode::Full).bound(0).box(Vec3(-0.03, -1, -0.03), Vec3(0.66, 2, 0.63));
+    b.add(CmdSetMkVoid{}).box(Vec3(0.01, -1, 0.01), Vec3(0.58, 2, 1.0));
+    const auto g = b.run();
+    int floor = 0, walls = 0, corners = 0;
+    for (std::size_t i = 0; i < g.particles.size(); ++i) {
+        const Vec3& p = g.particles.pos[i];
+        const Vec3 n = g.particles.normalGeometric[i].cast<double>();
+        const bool atFloor = std::abs(p.z()) < 1e-9, atLeft = std::abs(p.x()) < 1e-9,
+                   atRight = std::abs(p.x() - 0.6) < 1e-9;
+        const bool insideX = p.x() > 1e-9 && p.x() < 0.6 - 1e-9;
+        if (atFloor && insideX) {
+            EXPECT_LT(angleDeg(n, Vec3::UnitZ()), 0.5) << p.transpose();
+            ++floor;
+        } else if ((atLeft || atRight) && p.z() > 1e-9 && p.z() < 0.6 - 1e-9) {
+            EXPECT_LT(angleDeg(n, atLeft ? Vec3::UnitX() : Vec3(-1, 0, 0)), 0.5) << p.transpose();
+            ++walls;
+        } else if ((atLeft || atRight) && (atFloor || std::abs(p.z() - 0.6) < 1e-9)) {
+            // Concave bottom corners and convex top edges of the walls: the bisector.
+            const Vec3 expected(atLeft ? 1 : -1, 0, 1);
+            EXPECT_LT(angleDeg(n, expected), 1.0) << p.transpose();
+            ++corners;
+        }
+    }
+    EXPECT_EQ(floor, 59);
+    EXPECT_GT(walls, 100);
+    EXPECT_EQ(corners, 4);
+}
+
+}  // namespace
+}  // namespace blocksph::gencase
