@@ -22,12 +22,11 @@ echo "== gencase $case_name"
 echo "== plot"
 /usr/bin/python3 "$root/tools/plot_particles.py" "$out/$case_name.bsp" "$out/${case_name}_particles.png"
 
-cat <<MSG
-
-Results of $case_name are in $out:
-  $case_name.xml              resolved case (constants, particle blocks, body properties)
-  $case_name.bsp              particles (binary; doc/file-formats.md)
-  ${case_name}_All.vtp        particles for ParaView (also _Bound.vtp, _Fluid.vtp)
-  ${case_name}_particles.png  particles coloured by type, with boundary surface normals
-  gencase.log                 the gencase log
-MSG
+echo
+echo "Results of $case_name are in $out:"
+row() { printf '  %-28s %s\n' "$1" "$2"; }
+row "$case_name.xml" "resolved case (constants, particle blocks, body properties)"
+row "$case_name.bsp" "particles (binary; doc/file-formats.md)"
+row "${case_name}_All.vtp" "particles for ParaView (also _Bound.vtp, _Fluid.vtp)"
+row "${case_name}_particles.png" "particles coloured by type, with boundary surface normals"
+row "gencase.log" "the gencase log"

@@ -23,20 +23,6 @@ std::string exact(double v) {
     return buf;
 }
 
-const char* blockTag(ParticleType t) {
-    switch (t) {
-        case ParticleType::Fixed:
-            return "fixed";
-        case ParticleType::Moving:
-            return "moving";
-        case ParticleType::Floating:
-            return "floating";
-        case ParticleType::Fluid:
-            return "fluid";
-    }
-    return "?";
-}
-
 void setVec(tinyxml2::XMLElement* e, const Vec3& v) {
     e->SetAttribute("x", exact(v.x()).c_str());
     e->SetAttribute("y", exact(v.y()).c_str());
@@ -66,7 +52,7 @@ void writeParticles(tinyxml2::XMLElement* execution, const ResolvedCase& r) {
     p->SetAttribute("nfluid", r.nfluid);
     p->SetAttribute("file", r.particleFile.c_str());
     for (const MkBlock& b : r.blocks) {
-        tinyxml2::XMLElement* e = addChild(p, blockTag(b.type));
+        tinyxml2::XMLElement* e = addChild(p, toString(b.type));
         e->SetAttribute(b.type == ParticleType::Fluid ? "mkfluid" : "mkbound", b.mkLocal);
         e->SetAttribute("mk", b.mk);
         e->SetAttribute("begin", b.begin);
