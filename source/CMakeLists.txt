@@ -12,8 +12,15 @@ blocksph_component(casedef DEPENDS blocksph_common tinyxml2::tinyxml2)
 blocksph_component(io DEPENDS blocksph_common blocksph_casedef tinyxml2::tinyxml2)
 blocksph_component(rigid DEPENDS blocksph_common)
 blocksph_component(gencase DEPENDS blocksph_common blocksph_casedef blocksph_io blocksph_rigid)
+blocksph_component(dem DEPENDS blocksph_common)
+blocksph_component(solver DEPENDS blocksph_common blocksph_casedef blocksph_io blocksph_rigid
+                   blocksph_dem)
 
 add_executable(gencase apps/gencase_main.cpp)
 target_link_libraries(gencase PRIVATE blocksph_gencase blocksph_io blocksph_rigid blocksph_casedef
                                       blocksph_warnings)
 set_target_properties(gencase PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+add_executable(blocksph apps/blocksph_main.cpp)
+target_link_libraries(blocksph PRIVATE blocksph_solver blocksph_warnings)
+set_target_properties(blocksph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

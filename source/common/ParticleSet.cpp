@@ -26,6 +26,7 @@ void ParticleSet::resize(std::size_t n) {
     mass.resize(n);
     normalGeometric.resize(n, Vec3f::Zero());
     normalEstimated.resize(n, Vec3f::Zero());
+    surfaceOffset.resize(n, 0.0f);
 }
 
 void ParticleSet::reserve(std::size_t n) {
@@ -38,6 +39,7 @@ void ParticleSet::reserve(std::size_t n) {
     mass.reserve(n);
     normalGeometric.reserve(n);
     normalEstimated.reserve(n);
+    surfaceOffset.reserve(n);
 }
 
 }  // namespace blocksph

@@ -26,6 +26,11 @@ struct ParticleSet {
     std::vector<float> mass;        ///< kg (2D: kg per metre of width)
     std::vector<Vec3f> normalGeometric;  ///< unit outward surface normal from the generating shape
     std::vector<Vec3f> normalEstimated;  ///< unit normal estimated from neighbour positions
+    /// m, distance along normalGeometric from the particle centre to the boundary's contact
+    /// surface (the modified MSDEM's virtual surface): dp/2 on a lattice-aligned face, the exact
+    /// distance to the shape's surface offset by dp/2 elsewhere (slopes, circles, STL). Zero for
+    /// fluid. With estimated normals the solver uses dp/2 (doc/gencase.md "Surface offsets").
+    std::vector<float> surfaceOffset;
 
     std::size_t size() const { return pos.size(); }
     void resize(std::size_t n);
