@@ -2,6 +2,11 @@
 function(blocksph_component name)
     cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+    if(NOT sources)
+        # A component being written may have no source yet: keep the tree configurable.
+        set(sources ${CMAKE_CURRENT_BINARY_DIR}/empty_${name}.cpp)
+        file(WRITE ${sources} "// component ${name} has no sources yet\n")
+    endif()
     add_library(blocksph_${name} STATIC ${sources})
     target_include_directories(blocksph_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(blocksph_${name} PUBLIC ${ARG_DEPENDS} PRIVATE blocksph_warnings)

@@ -19,11 +19,12 @@ _ARRAYS = [  # (tag, dtype, components) in file order
     ("mass", np.float32, 1),
     ("normal", np.float32, 3),
     ("normalest", np.float32, 3),
+    ("surfoffset", np.float32, 1),
 ]
 
 
 def read_bsp(path):
-    """Returns a dict of numpy arrays (id, type, mk, pos, vel, rhop, mass, normal, normalest)."""
+    """Returns a dict of numpy arrays (id, type, mk, pos, vel, rhop, mass, normal, normalest, surfoffset)."""
     with open(path, "rb") as f:
         data = f.read()
     if data[:8] != b"BSPHPART":

@@ -38,6 +38,8 @@ constexpr int kFluidReach = 4;
 constexpr double kCarvedLayerCentre = 1.0;
 /// Central-difference step for signed-distance gradients, in dp.
 constexpr double kGradientStep = 1e-3;
+/// The offset follows the own shape's surface when the chosen normal is within ~8 deg of it.
+constexpr double kSameDirectionCos = 0.99;
 
 /// One shape drawn with a boundary mk: kept for normals and the orientation rule.
 struct DrawnShape {
@@ -903,10 +905,21 @@ class Executor {
             } else if (it != byMk.end()) {
                 normal = combinedNormal(p, own, it->second, tol, far);
             }
+            // Surface offset (ParticleSet::surfaceOffset): along the normal from the node to
+            // the contact surface, which lies dp/2 outside the generating shape's surface.
+            double offset = kHalfBand * dp_;
+            if (own != 0 && !normal.isZero()) {
+                const DrawnShape& ds = shapes_[own];
+                const Vec3 ownNormal = ds.sign * rawNormal(ds, p);
+                if (ownNormal.dot(normal) > kSameDirectionCos) {
+                    offset = kHalfBand * dp_ - ds.sign * ds.shape->signedDistance(p);
+                }
+            }
             if (own != 0 && !carvers_.empty()) {
-                normal = withCarvedSurfaces(p, own, normal, tol, far);
+                normal = withCarvedSurfaces(p, own, normal, tol, far, offset);
             }
             ps.normalGeometric[pi] = normal.cast<float>();
+            ps.surfaceOffset[pi] = static_cast<float>(std::clamp(offset, 0.0, 2 * kHalfBand * dp_));
         }
     }
 
@@ -917,8 +930,10 @@ class Executor {
     /// surface wins: a carved surface nearer than the node's own surface (by more than tol) gives
     /// the normal pointing into the carved space; carved and own surfaces within tol of each
     /// other (an edge where a cut meets the original face) give the bisector.
+    /// offset: in, the own surface's offset; out, the offset of the surface chosen (a cut:
+    /// s_void - dp/2, the cut's contact surface; a blend: dp/2).
     Vec3 withCarvedSurfaces(const Vec3& p, std::uint32_t own, const Vec3& ownNormal, double tol,
-                            double far) const {
+                            double far, double& offset) const {
         FaceNormals carved;
         double nearest = std::numeric_limits<double>::max();
         std::vector<std::pair<double, const Carver*>> near;
@@ -950,8 +965,18 @@ class Executor {
             return ownNormal;
         }
         if (nearest + tol < ownDistance || ownNormal.isZero() || ownNormal.dot(cut) < -0.5) {
+            // The cut's contact surface: the first layer is centred dp from the carver, its
+            // contact surface dp/2 in front of it, i.e. at s_void = dp/2.
+            double sNearest = std::numeric_limits<double>::max();
+            for (const auto& [d, cv] : near) {
+                if (d <= nearest + tol) {
+                    sNearest = std::min(sNearest, cv->shape->signedDistance(p));
+                }
+            }
+            offset = sNearest - kHalfBand * dp_;
             return cut;
         }
+        offset = kHalfBand * dp_;
         return (cut + ownNormal).normalized();
     }
 

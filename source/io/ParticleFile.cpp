@@ -38,7 +38,7 @@ struct ArraySpec {
     const char* tag;
     std::size_t bytesPerParticle;
 };
-constexpr std::array<ArraySpec, 9> kArrays = {{{"id", sizeof(std::uint32_t)},
+constexpr std::array<ArraySpec, 10> kArrays = {{{"id", sizeof(std::uint32_t)},
                                                {"type", sizeof(ParticleType)},
                                                {"mk", sizeof(std::uint16_t)},
                                                {"pos", sizeof(Vec3)},
@@ -46,7 +46,8 @@ constexpr std::array<ArraySpec, 9> kArrays = {{{"id", sizeof(std::uint32_t)},
                                                {"rhop", sizeof(float)},
                                                {"mass", sizeof(float)},
                                                {"normal", sizeof(Vec3f)},
-                                               {"normalest", sizeof(Vec3f)}}};
+                                               {"normalest", sizeof(Vec3f)},
+                                               {"surfoffset", sizeof(float)}}};
 
 constexpr std::size_t bytesPerParticle() {
     std::size_t sum = 0;
@@ -72,7 +73,8 @@ std::array<char*, kArrays.size()> arrayStorage(ParticleSet& p) {
             reinterpret_cast<char*>(p.rhop.data()),
             reinterpret_cast<char*>(p.mass.data()),
             reinterpret_cast<char*>(p.normalGeometric.data()),
-            reinterpret_cast<char*>(p.normalEstimated.data())};
+            reinterpret_cast<char*>(p.normalEstimated.data()),
+            reinterpret_cast<char*>(p.surfaceOffset.data())};
 }
 
 void checkArraySizes(const ParticleSet& p) {
@@ -85,7 +87,8 @@ void checkArraySizes(const ParticleSet& p) {
                                                            p.rhop.size(),
                                                            p.mass.size(),
                                                            p.normalGeometric.size(),
-                                                           p.normalEstimated.size()};
+                                                           p.normalEstimated.size(),
+                                                           p.surfaceOffset.size()};
     for (std::size_t i = 0; i < sizes.size(); ++i) {
         if (sizes[i] != n) {
             throw std::invalid_argument(std::string("writeParticleFile: array ") + kArrays[i].tag +
@@ -320,7 +323,7 @@ ParticleSet readParticleFile(const std::string& path) {
                        printableTag(tag) + "\"",
                    "tag \"" + name +
                        "\" (arrays id, type, mk, pos, vel, rhop, mass, normal, "
-                       "normalest in this order)");
+                       "normalest, surfoffset in this order)");
         }
         const auto length = r.getValue<std::uint64_t>("length of array " + name);
         const std::uint64_t expected = n * kArrays[a].bytesPerParticle;

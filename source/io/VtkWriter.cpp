@@ -321,6 +321,7 @@ void writeParticlesVtp(const std::string& path, const ParticleSet& particles,
     arrays.push_back({"Rhop", 1, gather(particles.rhop, keep, kept)});
     arrays.push_back({"Normal", 3, flatten(gather(particles.normalGeometric, keep, kept))});
     arrays.push_back({"NormalEst", 3, flatten(gather(particles.normalEstimated, keep, kept))});
+    arrays.push_back({"SurfaceOffset", 1, gather(particles.surfaceOffset, keep, kept)});
     arrays.push_back({"Mass", 1, gather(particles.mass, keep, kept)});
     writeVtpPoints(path, points, arrays);
 }

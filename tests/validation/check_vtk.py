@@ -88,7 +88,7 @@ def check_particles(path):
             break
     pd = out.GetPointData()
     names = sorted(pd.GetArrayName(k) for k in range(pd.GetNumberOfArrays()))
-    check(names == sorted(["Idp", "Type", "Mk", "Vel", "Rhop", "Normal", "NormalEst", "Mass"]),
+    check(names == sorted(["Idp", "Type", "Mk", "Vel", "Rhop", "Normal", "NormalEst", "SurfaceOffset", "Mass"]),
           f"{path}: point arrays {names}")
     check_array(pd, path, "Idp", vtk.VTK_UNSIGNED_INT, 1, [1000 + i for i in kept])
     check_array(pd, path, "Type", vtk.VTK_UNSIGNED_CHAR, 1, [i % 4 for i in kept])
@@ -98,6 +98,7 @@ def check_particles(path):
     check_array(pd, path, "Normal", vtk.VTK_FLOAT, 3,
                 [(0, 0, 0) if i % 4 == FLUID else (1, 0, 0) for i in kept])
     check_array(pd, path, "NormalEst", vtk.VTK_FLOAT, 3, [(0, 0, 0.5 * i) for i in kept])
+    check_array(pd, path, "SurfaceOffset", vtk.VTK_FLOAT, 1, [0.25 * i for i in kept])
     check_array(pd, path, "Mass", vtk.VTK_FLOAT, 1, [0.125 * (i + 1) for i in kept])
     return n
 

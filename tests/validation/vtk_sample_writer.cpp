@@ -32,6 +32,7 @@ ParticleSet sampleParticles() {
         p.mass[i] = 0.125f * (f + 1.0f);
         p.normalGeometric[i] = p.type[i] == ParticleType::Fluid ? Vec3f::Zero() : Vec3f(1, 0, 0);
         p.normalEstimated[i] = Vec3f(0, 0, 0.5f * f);
+        p.surfaceOffset[i] = 0.25f * f;
     }
     return p;
 }

@@ -337,6 +337,56 @@ TEST(GencaseCarvedNormals, RingCarvedFromADiscFacesTheCarvedSpace) {
     EXPECT_GT(outer, 100);
 }
 
+TEST(GencaseSurfaceOffset, CarvedRingContactSurfaceIsTheCircle) {
+    // The inner layer's contact surface x + d n must lie on the circle of radius R exactly
+    // (1e-6 m): the carver of radius R - dp/2 removes the nodes closer than R to the centre.
+    const double dp = 0.01, R = 0.2;
+    CaseBuilder b(dp, Vec3(-0.3, 0, -0.3), Vec3(0.3, 0, 0.3));
+    b.mode(DrawMode::Full).bound(0).add(disc2D(R + 2.5 * dp));
+    b.add(CmdSetMkVoid{}).add(disc2D(R - 0.5 * dp));
+    const auto g = b.run();
+    int inner = 0;
+    for (std::size_t i = 0; i < g.particles.size(); ++i) {
+        const Vec3& p = g.particles.pos[i];
+        if (p.norm() >= R + dp)
+            continue;
+        const Vec3 n = g.particles.normalGeometric[i].cast<double>();
+        const Vec3 contact = p + double(g.particles.surfaceOffset[i]) * n;
+        EXPECT_NEAR(contact.norm(), R, 1e-6) << p.transpose();
+        ++inner;
+    }
+    EXPECT_GT(inner, 100);
+}
+
+TEST(GencaseSurfaceOffset, SlopeContactSurfaceIsFlat) {
+    // A 1:3 slope drawn as a rotated solid box: the lattice gives a staircase of particles, but
+    // their contact points x + d n lie on one plane, the box face moved out by dp/2 (1e-6 m),
+    // and on a lattice-aligned floor d = dp/2 exactly.
+    const double dp = 0.01;
+    const double angle = std::atan(1.0 / 3.0) * 180.0 / 3.14159265358979323846;
+    CaseBuilder b(dp, Vec3(-0.1, 0, -0.5), Vec3(1.2, 0, 0.6));
+    b.mode(DrawMode::Full).bound(0);
+    b.add(CmdRotate{-angle, Vec3(0, 1, 0)});  // about y: +x rises (right-hand rule, -angle)
+    b.box(Vec3(0, -1, -0.1), Vec3(1.0, 2, 0.1));
+    const auto g = b.run();
+    const Vec3 up(-std::sin(angle * 3.14159265358979323846 / 180), 0,
+                  std::cos(angle * 3.14159265358979323846 / 180));
+    int surface = 0;
+    for (std::size_t i = 0; i < g.particles.size(); ++i) {
+        const Vec3& p = g.particles.pos[i];
+        const Vec3 n = g.particles.normalGeometric[i].cast<double>();
+        const double along = p.dot(Vec3(up.z(), 0, -up.x()));  // coordinate along the slope
+        // The surface layer (offsets are clamped to [0, dp] deeper in the material).
+        if (angleDeg(n, up) > 1.0 || along < 0.05 || along > 0.95 || p.dot(up) < -0.5 * dp) {
+            continue;
+        }
+        const Vec3 contact = p + double(g.particles.surfaceOffset[i]) * n;
+        EXPECT_NEAR(contact.dot(up), 0.5 * dp, 1e-6) << p.transpose();
+        ++surface;
+    }
+    EXPECT_GT(surface, 60);
+}
+
 TEST(GencaseCarvedNormals, TankCarvedFromASolidBlock) {
     // Outer solid box carved by a void box: the inner floor faces up and the inner walls face the
     // inside, exactly (lattice-aligned faces); the inner bottom corners (concave) and the inner

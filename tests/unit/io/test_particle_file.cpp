@@ -29,7 +29,7 @@ constexpr std::size_t kArrayHead = 16 + 8;  // tag + length
 constexpr std::size_t kTrailer = 16;        // checksum + end magic
 const std::vector<std::pair<std::string, std::size_t>> kArrays = {
     {"id", 4},   {"type", 1}, {"mk", 2},      {"pos", 24},      {"vel", 12},
-    {"rhop", 4}, {"mass", 4}, {"normal", 12}, {"normalest", 12}};
+    {"rhop", 4}, {"mass", 4}, {"normal", 12}, {"normalest", 12}, {"surfoffset", 4}};
 
 std::string testPath(const std::string& name) {
     const fs::path dir = fs::path(BLOCKSPH_BINARY_DIR) / "test_io_files";
@@ -51,6 +51,7 @@ ParticleSet sampleParticles(std::size_t n) {
         p.mass[i] = 0.004f / (1.0f + static_cast<float>(i));
         p.normalGeometric[i] = Vec3f(0.6f, 0.0f, -0.8f);
         p.normalEstimated[i] = Vec3f(std::numeric_limits<float>::quiet_NaN(), 1.0f, 0.0f);
+        p.surfaceOffset[i] = 0.005f + 1e-4f * static_cast<float>(i);
     }
     return p;
 }
@@ -71,6 +72,7 @@ void expectBitExact(const ParticleSet& a, const ParticleSet& b) {
     EXPECT_TRUE(sameBytes(a.mass, b.mass));
     EXPECT_TRUE(sameBytes(a.normalGeometric, b.normalGeometric));
     EXPECT_TRUE(sameBytes(a.normalEstimated, b.normalEstimated));
+    EXPECT_TRUE(sameBytes(a.surfaceOffset, b.surfaceOffset));
 }
 
 std::vector<char> readBytes(const std::string& path) {
@@ -144,9 +146,9 @@ TEST(ParticleFile, SizeMatchesTheDocumentedLayout) {
     std::size_t perParticle = 0;
     for (const auto& a : kArrays)
         perParticle += a.second;
-    EXPECT_EQ(perParticle, 75u);
+    EXPECT_EQ(perParticle, 79u);
     EXPECT_EQ(fs::file_size(path),
-              kFirstArrayOffset + kArrays.size() * kArrayHead + kN * 75 + kTrailer);
+              kFirstArrayOffset + kArrays.size() * kArrayHead + kN * 79 + kTrailer);
     const std::vector<char> b = readBytes(path);
     EXPECT_EQ(std::string(b.data(), 8), "BSPHPART");
     EXPECT_EQ(std::string(b.data() + b.size() - 8, 8), std::string("BSPHEND\0", 8));

@@ -132,6 +132,7 @@ ParticleSet sampleParticles(std::size_t n) {
         p.mass[i] = 0.25f * f;
         p.normalGeometric[i] = Vec3f(1, 0, 0);
         p.normalEstimated[i] = Vec3f(0, 0, f);
+        p.surfaceOffset[i] = 0.25f * f;
     }
     return p;
 }
@@ -156,6 +157,7 @@ TEST(VtkWriter, ParticlesHaveTheStandardArraysOfTheKeptSubset) {
         {"PointData/Mk", {"UInt16", 1}},         {"PointData/Vel", {"Float32", 3}},
         {"PointData/Rhop", {"Float32", 1}},      {"PointData/Normal", {"Float32", 3}},
         {"PointData/NormalEst", {"Float32", 3}}, {"PointData/Mass", {"Float32", 1}},
+        {"PointData/SurfaceOffset", {"Float32", 1}},
         {"Points/Points", {"Float64", 3}},       {"Verts/connectivity", {"Int64", 1}},
         {"Verts/offsets", {"Int64", 1}}};
     EXPECT_EQ(v.arrays.size(), expectedTypes.size());
@@ -170,6 +172,7 @@ TEST(VtkWriter, ParticlesHaveTheStandardArraysOfTheKeptSubset) {
     const auto vel = values<float>(v.arrays.at("PointData/Vel"));
     const auto rhop = values<float>(v.arrays.at("PointData/Rhop"));
     const auto mass = values<float>(v.arrays.at("PointData/Mass"));
+    const auto offset = values<float>(v.arrays.at("PointData/SurfaceOffset"));
     const auto normalEst = values<float>(v.arrays.at("PointData/NormalEst"));
     const auto points = values<double>(v.arrays.at("Points/Points"));
     const auto conn = values<std::int64_t>(v.arrays.at("Verts/connectivity"));
@@ -188,6 +191,7 @@ TEST(VtkWriter, ParticlesHaveTheStandardArraysOfTheKeptSubset) {
             EXPECT_EQ(points[3 * j + d], p.pos[i][d]);
             EXPECT_EQ(vel[3 * j + d], p.vel[i][d]);
             EXPECT_EQ(normalEst[3 * j + d], p.normalEstimated[i][d]);
+            EXPECT_EQ(offset[j], p.surfaceOffset[i]);
         }
         EXPECT_EQ(conn[j], static_cast<std::int64_t>(j));
         EXPECT_EQ(offsets[j], static_cast<std::int64_t>(j + 1));
@@ -199,7 +203,7 @@ TEST(VtkWriter, EmptyPointSetGivesAValidFile) {
     writeParticlesVtp(path, ParticleSet{}, {});
     const ParsedVtp v = parseVtp(path);
     EXPECT_EQ(v.pieceCounts.at("NumberOfPoints"), 0);
-    EXPECT_EQ(v.arrays.size(), 11u);
+    EXPECT_EQ(v.arrays.size(), 12u);
     for (const auto& [key, a] : v.arrays)
         EXPECT_TRUE(a.bytes.empty()) << key;
 }
