@@ -42,6 +42,16 @@ const char* toString(FillMode m) {
     return "?";
 }
 
+const char* toString(LatticeFrame f) {
+    switch (f) {
+        case LatticeFrame::Case:
+            return "case";
+        case LatticeFrame::Body:
+            return "body";
+    }
+    return "?";
+}
+
 const char* toString(NormalSide s) {
     switch (s) {
         case NormalSide::Auto:

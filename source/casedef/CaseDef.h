@@ -90,6 +90,13 @@ const char* toString(FillMode m);
 enum class NormalSide { Auto, Outward, Inward };
 const char* toString(NormalSide s);
 
+/// Which lattice a shape's particles sit on (our addition, attribute lattice="case|body"):
+/// Case = the nodes pointref + dp (i, j, k) of the whole case (GenCase behaviour); Body = a
+/// lattice of spacing dp in the frame of the current <move>/<rotate> matrix, anchored at pointref
+/// in that frame, so a rotated block is a clean lattice instead of a staircase.
+enum class LatticeFrame { Case, Body };
+const char* toString(LatticeFrame f);
+
 /// <setshapemode> flags (what shapeout exports).
 enum ShapeModeFlag : unsigned {
     kShapeActual = 1u << 0,
@@ -132,6 +139,7 @@ struct CmdDrawBox {
     Vec3 point = Vec3::Zero();
     Vec3 size = Vec3::Zero();  ///< from <size> or <endpoint> - <point>
     NormalSide normals = NormalSide::Auto;
+    LatticeFrame lattice = LatticeFrame::Case;
 };
 /// Axis from p1 to p2. In 2D cases the axis must be along y: a disc (solid) or ring (face).
 struct CmdDrawCylinder {
@@ -140,17 +148,20 @@ struct CmdDrawCylinder {
     Vec3 p2 = Vec3::Zero();
     unsigned mask = 0;  ///< bit 1: no cap at p1, bit 2: no cap at p2 (3D face mode)
     NormalSide normals = NormalSide::Auto;
+    LatticeFrame lattice = LatticeFrame::Case;
 };
 struct CmdDrawSphere {
     double radius = 0;
     Vec3 center = Vec3::Zero();
     NormalSide normals = NormalSide::Auto;
+    LatticeFrame lattice = LatticeFrame::Case;
 };
 /// Closed planar polygon. 2D cases: polygon in the x-z plane (y ignored).
 struct CmdDrawPolygon {
     std::vector<Vec3> points;
     unsigned mask = 0;  ///< bit k (1-based, value 1 << (k-1)): edge k (point k -> k+1) not drawn
     NormalSide normals = NormalSide::Auto;
+    LatticeFrame lattice = LatticeFrame::Case;
 };
 /// Prism: first half of the points is one cap polygon, second half the other (same order).
 /// mask: face 1 = first cap, face 2 = second cap, face 2+k = side k (point k -> k+1).
@@ -158,6 +169,7 @@ struct CmdDrawPrism {
     std::vector<Vec3> points;
     unsigned mask = 0;
     NormalSide normals = NormalSide::Auto;
+    LatticeFrame lattice = LatticeFrame::Case;
 };
 /// Beach: closed x-z profile polygon extruded over y in [-|y|, |y|] of its points (y ignored
 /// in 2D). mask: face 1 = y- cap, face 2 = y+ cap, face 2+k = profile edge k.
@@ -165,6 +177,7 @@ struct CmdDrawBeach {
     std::vector<Vec3> points;
     unsigned mask = 0;
     NormalSide normals = NormalSide::Auto;
+    LatticeFrame lattice = LatticeFrame::Case;
 };
 /// STL mesh (ASCII or binary). Transform order: scale, then rotate (x, y, z, degrees), then move,
 /// then the current command matrix.
@@ -176,6 +189,7 @@ struct CmdDrawFileStl {
     bool center = false;    ///< <drawcenter/>: centre the mesh's bounding box at the origin first
     bool autofill = false;  ///< also fill the interior (needs a closed mesh)
     NormalSide normals = NormalSide::Auto;
+    LatticeFrame lattice = LatticeFrame::Case;
 };
 /// Flood fill of nodes reachable from the seed, bounded by the box and by existing particles.
 struct CmdFillBox {

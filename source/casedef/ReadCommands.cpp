@@ -41,6 +41,15 @@ NormalSide readNormalSide(const XmlNode& n) {
     n.failAttribute("normals", "invalid value '" + v + "'", "auto, outward or inward");
 }
 
+LatticeFrame readLatticeFrame(const XmlNode& n) {
+    const std::string v = n.optText("lattice").value_or("case");
+    if (v == "case")
+        return LatticeFrame::Case;
+    if (v == "body")
+        return LatticeFrame::Body;
+    n.failAttribute("lattice", "invalid value '" + v + "'", "case or body");
+}
+
 /// DualSPHysics writes masks either as a plain number (bits) or as "1 | 2 | 6" (face numbers,
 /// face k = bit value 1 << (k-1)).
 unsigned readMask(const XmlNode& n) {
@@ -127,9 +136,10 @@ unsigned readModeFill(const XmlNode& n) {
 }
 
 Command readDrawBox(const XmlNode& n) {
-    n.allowAttributes({"normals"});
+    n.allowAttributes({"normals", "lattice"});
     CmdDrawBox box;
     box.normals = readNormalSide(n);
+    box.lattice = readLatticeFrame(n);
     n.childrenAmong({"boxfill", "point", "size", "endpoint", "layers"});
     if (std::optional<XmlNode> layers = n.child("layers")) {
         layers->fail("<layers> is not supported by BlockSPH",
@@ -152,9 +162,10 @@ Command readDrawBox(const XmlNode& n) {
 }
 
 Command readDrawFileStl(const XmlNode& n, const CaseDef& c) {
-    n.allowAttributes({"file", "autofill", "normals"});
+    n.allowAttributes({"file", "autofill", "normals", "lattice"});
     CmdDrawFileStl stl;
     stl.normals = readNormalSide(n);
+    stl.lattice = readLatticeFrame(n);
     stl.autofill = n.boolean("autofill", false);
     const std::filesystem::path given(n.text("file"));
     const std::filesystem::path resolved =
@@ -258,11 +269,12 @@ Command readCommand(const XmlNode& n, const CaseDef& c) {
     if (name == "drawbox")
         return readDrawBox(n);
     if (name == "drawcylinder") {
-        n.allowAttributes({"radius", "mask", "normals"});
+        n.allowAttributes({"radius", "mask", "normals", "lattice"});
         CmdDrawCylinder cyl;
         cyl.radius = positiveRadius(n);
         cyl.mask = readMask(n);
         cyl.normals = readNormalSide(n);
+        cyl.lattice = readLatticeFrame(n);
         const std::vector<Vec3> pts = pointList(n, 2, false);
         if (pts.size() != 2)
             n.fail("has " + std::to_string(pts.size()) + " <point> elements",
@@ -274,25 +286,29 @@ Command readCommand(const XmlNode& n, const CaseDef& c) {
         return cyl;
     }
     if (name == "drawsphere") {
-        n.allowAttributes({"radius", "normals"});
+        n.allowAttributes({"radius", "normals", "lattice"});
         CmdDrawSphere s;
         s.radius = positiveRadius(n);
         s.normals = readNormalSide(n);
+        s.lattice = readLatticeFrame(n);
         n.childrenAmong({"point"});
         s.center = point(n.requireChild("point"));
         return s;
     }
     if (name == "drawpolygon") {
-        n.allowAttributes({"mask", "normals"});
-        return CmdDrawPolygon{pointList(n, 3, false), readMask(n), readNormalSide(n)};
+        n.allowAttributes({"mask", "normals", "lattice"});
+        return CmdDrawPolygon{pointList(n, 3, false), readMask(n), readNormalSide(n),
+                              readLatticeFrame(n)};
     }
     if (name == "drawprism") {
-        n.allowAttributes({"mask", "normals"});
-        return CmdDrawPrism{pointList(n, 6, true), readMask(n), readNormalSide(n)};
+        n.allowAttributes({"mask", "normals", "lattice"});
+        return CmdDrawPrism{pointList(n, 6, true), readMask(n), readNormalSide(n),
+                            readLatticeFrame(n)};
     }
     if (name == "drawbeach") {
-        n.allowAttributes({"mask", "normals"});
-        return CmdDrawBeach{pointList(n, 3, false), readMask(n), readNormalSide(n)};
+        n.allowAttributes({"mask", "normals", "lattice"});
+        return CmdDrawBeach{pointList(n, 3, false), readMask(n), readNormalSide(n),
+                            readLatticeFrame(n)};
     }
     if (name == "drawfilestl")
         return readDrawFileStl(n, c);

@@ -38,6 +38,8 @@ constexpr int kFluidReach = 4;
 constexpr double kCarvedLayerCentre = 1.0;
 /// Central-difference step for signed-distance gradients, in dp.
 constexpr double kGradientStep = 1e-3;
+/// Body-lattice particles may touch other bodies' particles at dp, not come closer.
+constexpr double kClearanceTolerance = 1e-6;
 /// The offset follows the own shape's surface when the chosen normal is within ~8 deg of it.
 constexpr double kSameDirectionCos = 0.99;
 
@@ -152,6 +154,7 @@ class Executor {
     // ---- shapes --------------------------------------------------------------------------------
 
     void execute(const casedef::CmdDrawBox& cmd) {
+        latticeFrame_ = cmd.lattice;
         const char* el = "<drawbox>";
         Vec3 lo = cmd.point.cwiseMin(cmd.point + cmd.size);
         Vec3 hi = cmd.point.cwiseMax(cmd.point + cmd.size);
@@ -184,6 +187,7 @@ class Executor {
     }
 
     void execute(const casedef::CmdDrawSphere& cmd) {
+        latticeFrame_ = cmd.lattice;
         if (!(cmd.radius > 0)) {
             throw InputError(loc_, "<drawsphere>", "the radius must be positive", "radius > 0 (m)");
         }
@@ -202,6 +206,7 @@ class Executor {
     }
 
     void execute(const casedef::CmdDrawCylinder& cmd) {
+        latticeFrame_ = cmd.lattice;
         const char* el = "<drawcylinder>";
         if (!(cmd.radius > 0)) {
             throw InputError(loc_, el, "the radius must be positive", "radius > 0 (m)");
@@ -228,6 +233,7 @@ class Executor {
     }
 
     void execute(const casedef::CmdDrawPolygon& cmd) {
+        latticeFrame_ = cmd.lattice;
         const char* el = "<drawpolygon>";
         if (cmd.points.size() < 3) {
             throw InputError(loc_, el, "a polygon needs at least 3 points", "3 or more <point>");
@@ -252,6 +258,7 @@ class Executor {
     }
 
     void execute(const casedef::CmdDrawPrism& cmd) {
+        latticeFrame_ = cmd.lattice;
         const char* el = "<drawprism>";
         if (cmd.points.size() < 6 || cmd.points.size() % 2 != 0) {
             throw InputError(loc_, el,
@@ -269,6 +276,7 @@ class Executor {
     }
 
     void execute(const casedef::CmdDrawBeach& cmd) {
+        latticeFrame_ = cmd.lattice;
         const char* el = "<drawbeach>";
         if (cmd.points.size() < 3) {
             throw InputError(loc_, el, "a beach profile needs at least 3 points",
@@ -294,6 +302,7 @@ class Executor {
     }
 
     void execute(const casedef::CmdDrawFileStl& cmd) {
+        latticeFrame_ = cmd.lattice;
         const char* el = "<drawfilestl>";
         std::string path = cmd.file;
         if (!path.empty() && path[0] != '/' && !c_.dir.empty()) {
@@ -630,6 +639,13 @@ class Executor {
                 }
             }
         }
+        if (latticeFrame_ == casedef::LatticeFrame::Body) {
+            drawOnBodyLattice(*shape, id, wantSolid, wantFace, lo, hi);
+            if (boundary) {
+                shapes_.back().shape = std::move(shape);
+            }
+            return;
+        }
         const int ny = box.hi.y() - box.lo.y() + 1;
         const int rows = ny * (box.hi.z() - box.lo.z() + 1);
         const Shape& sh = *shape;
@@ -659,11 +675,138 @@ class Executor {
         if (firstOverlap != kNoOverlap) {
             reportOverlap(firstOverlap, code);
         }
+        if (material_ == Material::Void && !freeNodes_.empty()) {
+            // setmkvoid also removes body-lattice particles it covers (same rule as nodes).
+            freeNodes_.erase(std::remove_if(freeNodes_.begin(), freeNodes_.end(),
+                                            [&](const FreeNode& f) {
+                                                const double s = sh.signedDistance(f.pos);
+                                                return (wantSolid && s < -h) ||
+                                                       (wantFace && s >= -h && s < h &&
+                                                        sh.onDrawnFace(f.pos, s, h));
+                                            }),
+                             freeNodes_.end());
+        }
         if (boundary) {
             shapes_.back().shape = std::move(shape);
         } else if (material_ == Material::Void && wantSolid) {
             carvers_.push_back(
                 Carver{std::move(shape), static_cast<std::uint32_t>(shapes_.size()), lo, hi});
+        }
+    }
+
+    // ---- shapes on their own lattice (lattice="body") -------------------------------------------
+
+    /// Nodes o + dp k of a lattice in the frame of the current matrix (o = pointref read in that
+    /// frame), mapped to the world: a rotated block is a clean lattice, not a staircase. The
+    /// particles are kept apart from the case lattice: later draws do not overwrite them; later
+    /// setmkvoid shapes remove them. doc/gencase.md "Body lattice".
+    void drawOnBodyLattice(const Shape& sh, std::uint32_t id, bool wantSolid, bool wantFace,
+                           const Vec3& lo, const Vec3& hi) {
+        const char* el = "drawing command with lattice=\"body\"";
+        if (material_ != Material::Bound) {
+            throw InputError(loc_, el, "a body lattice is for boundary and floating bodies",
+                             "<setmkbound> before the command (fluid and void use the case "
+                             "lattice)");
+        }
+        const Eigen::Matrix3d L = matrix_.linear();
+        if (!(L.transpose() * L).isIdentity(kAxisTolerance)) {
+            throw InputError(loc_, el, "the current matrix scales or shears",
+                             "only <move> and <rotate> before a body-lattice shape");
+        }
+        if (lat_.is2D() && (std::abs(L(1, 1) - 1) > kAxisTolerance)) {
+            throw InputError(loc_, el, "in a 2D case the matrix must keep the x-z plane",
+                             "rotations about y only");
+        }
+        const Affine inverse = matrix_.inverse();
+        Vec3 llo = Vec3::Constant(std::numeric_limits<double>::max()), lhi = -llo;
+        for (int c = 0; c < 8; ++c) {
+            const Vec3 corner(c & 1 ? hi.x() + dp_ : lo.x() - dp_,
+                              c & 2 ? hi.y() + dp_ : lo.y() - dp_,
+                              c & 4 ? hi.z() + dp_ : lo.z() - dp_);
+            const Vec3 local = inverse * corner;
+            llo = llo.cwiseMin(local);
+            lhi = lhi.cwiseMax(local);
+        }
+        const Vec3 o = c_.definition.pointref;
+        const Eigen::Vector3i k0 = ((llo - o) / dp_).array().floor().cast<int>();
+        const Eigen::Vector3i k1 = ((lhi - o) / dp_).array().ceil().cast<int>();
+        const double h = kHalfBand * dp_;
+        const NodeCode code = code_;
+        const bool floating = isFloatingCode(code);
+        const int jFirst = lat_.is2D() ? 0 : k0.y(), jLast = lat_.is2D() ? 0 : k1.y();
+        for (int k = k0.z(); k <= k1.z(); ++k) {
+            for (int j = jFirst; j <= jLast; ++j) {
+                for (int i = k0.x(); i <= k1.x(); ++i) {
+                    Vec3 local = o + dp_ * Vec3(i, j, k);
+                    if (lat_.is2D()) {
+                        local.y() = (inverse * Vec3(0, posy(), 0)).y();
+                    }
+                    const Vec3 p = matrix_ * local;
+                    if (!insideDomain(p)) {
+                        continue;
+                    }
+                    const double s = sh.signedDistance(p);
+                    const bool solid = wantSolid && s < -h;
+                    const bool face = wantFace && s >= -h && s < h && sh.onDrawnFace(p, s, h);
+                    if (!(solid || face)) {
+                        continue;
+                    }
+                    if (floating) {
+                        checkFreeNodeClearance(p, code);
+                    }
+                    freeNodes_.push_back(FreeNode{p, code, id});
+                }
+            }
+        }
+    }
+
+    bool insideDomain(const Vec3& p) const {
+        const double tol = kLatticeTolerance * dp_;
+        const Vec3& a = c_.definition.pointmin;
+        const Vec3& b = c_.definition.pointmax;
+        for (int d = 0; d < 3; ++d) {
+            if (d == 1 && lat_.is2D())
+                continue;
+            if (p[d] < a[d] - tol || p[d] > b[d] + tol)
+                return false;
+        }
+        return true;
+    }
+
+    /// A floating body-lattice particle closer than dp to a particle of another boundary on the
+    /// case lattice would start the DEM inside it (spheres touching at exactly dp are fine).
+    void checkFreeNodeClearance(const Vec3& p, NodeCode code) const {
+        Eigen::Vector3i q;
+        if (!lat_.nearestNode(p, q)) {
+            return;
+        }
+        const int dj = lat_.is2D() ? 0 : 1;
+        for (int k = q.z() - 1; k <= q.z() + 1; ++k) {
+            for (int j = q.y() - dj; j <= q.y() + dj; ++j) {
+                for (int i = q.x() - 1; i <= q.x() + 1; ++i) {
+                    if (i < 0 || j < 0 || k < 0 || i >= lat_.size().x() || j >= lat_.size().y() ||
+                        k >= lat_.size().z()) {
+                        continue;
+                    }
+                    const std::size_t idx = lat_.index(i, j, k);
+                    const NodeCode other = codes_[idx];
+                    if (other == kEmptyNode || other == code || isFluidCode(other)) {
+                        continue;
+                    }
+                    if ((lat_.position(i, j, k) - p).norm() < dp_ * (1 - kClearanceTolerance)) {
+                        const casedef::FloatingDef* f = c_.floating(localBound(code));
+                        throw InputError(
+                            loc_, "drawing command",
+                            "the particles of floating mkbound " +
+                                std::to_string(localBound(code)) + " (<floating> at line " +
+                                std::to_string(f->loc.line) +
+                                ") come closer than dp to those of mkbound " +
+                                std::to_string(localBound(other)) + " near " + vecText(p) +
+                                ": the bodies would start inside each other",
+                            "a floating body whose contact surface does not cut another body");
+                    }
+                }
+            }
         }
     }
 
@@ -805,6 +948,10 @@ class Executor {
                 histogram[code] += local[code];
             }
         }
+        histogram[kEmptyNode] = 0;
+        for (const FreeNode& f : freeNodes_) {
+            ++histogram[f.code];
+        }
         // Order: fixed, moving, floating, fluid; within a type by mk (the global mk preserves the
         // local order within a type).
         std::vector<NodeCode> used;
@@ -846,16 +993,19 @@ class Executor {
                 }
             }
         }
-        for (std::size_t m = 0; m < nm; ++m) {
+        std::vector<std::uint32_t> freeNext(nm);  // body-lattice particles follow the block's
+        for (std::size_t m = 0; m < nm; ++m) {    // case-lattice ones
             std::uint32_t run = out.blocks[m].begin;
             for (int k = 0; k < nz; ++k) {
                 const std::uint32_t c = offset[nm * k + m];
                 offset[nm * k + m] = run;
                 run += c;
             }
+            freeNext[m] = run;
         }
         ParticleSet& ps = out.particles;
         ps.resize(total);
+        ownShape_.assign(total, 0);
         const int nx = lat_.size().x(), ny = lat_.size().y();
 #pragma omp parallel for schedule(static)
         for (int k = 0; k < nz; ++k) {
@@ -872,8 +1022,18 @@ class Executor {
                     ps.type[p] = out.blocks[m].type;
                     ps.mk[p] = code;
                     ps.pos[p] = lat_.position(i, j, k);
+                    ownShape_[p] = ids_.get(lat_.index(i, j, k));
                 }
             }
+        }
+        for (const FreeNode& f : freeNodes_) {
+            const std::size_t m = slot[f.code];
+            const std::uint32_t p = freeNext[m]++;
+            ps.id[p] = p;
+            ps.type[p] = out.blocks[m].type;
+            ps.mk[p] = f.code;
+            ps.pos[p] = f.pos;
+            ownShape_[p] = f.shape;
         }
     }
 
@@ -887,7 +1047,6 @@ class Executor {
         }
         const double tol = kNormalFaceTolerance * dp_;
         const double far = kNormalFarLimit * dp_;
-        const Vec3 origin = lat_.position(0, 0, 0);
         const std::int64_t n = static_cast<std::int64_t>(ps.size());
 #pragma omp parallel for schedule(dynamic, 1024)
         for (std::int64_t pi = 0; pi < n; ++pi) {
@@ -895,9 +1054,7 @@ class Executor {
                 continue;
             }
             const Vec3& p = ps.pos[pi];
-            const Eigen::Vector3i ijk = ((p - origin) / dp_).array().round().cast<int>();
-            const std::uint32_t own =
-                ids_.get(lat_.index(ijk.x(), lat_.is2D() ? 0 : ijk.y(), ijk.z()));
+            const std::uint32_t own = ownShape_[pi];
             const auto it = byMk.find(ps.mk[pi]);
             Vec3 normal = Vec3::Zero();
             if (own != 0 && (it == byMk.end() || it->second.size() == 1)) {
@@ -1062,6 +1219,16 @@ class Executor {
     std::vector<NodeCode> codes_;
     ShapeIdMap ids_;
     std::vector<Carver> carvers_;
+    /// Particles drawn on a body lattice (lattice="body"), in drawing order.
+    struct FreeNode {
+        Vec3 pos;
+        NodeCode code;
+        std::uint32_t shape;
+    };
+    std::vector<FreeNode> freeNodes_;
+    casedef::LatticeFrame latticeFrame_ = casedef::LatticeFrame::Case;
+    /// Shape that drew each collected particle (0: none), for the normals.
+    std::vector<std::uint32_t> ownShape_;
     double dp_;
     std::vector<DrawnShape> shapes_;
     SourceLocation loc_;
