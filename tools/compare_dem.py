@@ -1,0 +1,230 @@
+#!/usr/bin/python3
+"""Compares DEM runs of the validation cases (paper Figs. 4 and 5) with their theory references.
+
+    compare_dem.py CASE --runs original=DIR1 modified=DIR2 [--theory auto|THEORY.csv]
+                   --png OUT.png [--json OUT.json] [--mk MKBOUND] [--theory-dt DT]
+
+CASE is BallBowl2D, BoxTopple2D or BoxWall2D. Each DIR is a blocksph output folder (holding
+floatings/Floating_mk<MKBOUND>.csv) or a floating CSV itself. The theory is computed
+(tools/theory/) or read from a CSV with columns time,cx,cz,vx,vz.
+
+Error figures (printed and in the JSON):
+  * BallBowl2D: RMS of the centre position error |c_run - c_theory| over 0-1.8 s, in % of the
+    bowl radius R (the trajectory of Fig. 4(b));
+  * BoxTopple2D, BoxWall2D: RMS of the centroid velocity error |v_run - v_theory| over the
+    compared interval (0 to the theory's landing), in % of the theory's peak speed (Fig. 5(b)).
+The run is interpolated linearly onto the theory's time grid; a run that ends early is compared
+over what it covers and its coverage is reported.
+Run with /usr/bin/python3 (Debian's numpy and matplotlib).
+"""
+import argparse
+import glob
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "theory"))
+import ball_bowl  # noqa: E402
+import box_topple  # noqa: E402
+import box_wall  # noqa: E402
+import ode  # noqa: E402
+
+CASES = ("BallBowl2D", "BoxTopple2D", "BoxWall2D")
+THEORY_DT_OUT = 1e-3  # s, the theory's output grid (the comparison points)
+MODEL_STYLES = {"original": ("tab:red", "--"), "modified": ("tab:blue", "-")}
+
+
+def read_csv(path):
+    """A CSV with one header line: dict column name -> numpy array."""
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    if not header or header[0] != "time":
+        raise ValueError("%s: the first column must be 'time'" % path)
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    if data.shape[1] != len(header):
+        raise ValueError("%s: %d columns in the header, %d in the data" %
+                         (path, len(header), data.shape[1]))
+    return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def floating_csv(run, mk=None):
+    """The floating CSV of a run: RUN itself if it is a file, else RUN/floatings/
+    Floating_mk<mk>.csv (the only one when mk is None)."""
+    if os.path.isfile(run):
+        return run
+    if mk is not None:
+        path = os.path.join(run, "floatings", "Floating_mk%d.csv" % mk)
+        if not os.path.isfile(path):
+            raise FileNotFoundError(path)
+        return path
+    found = sorted(glob.glob(os.path.join(run, "floatings", "Floating_mk*.csv")))
+    if len(found) != 1:
+        raise FileNotFoundError("%s: expected one floatings/Floating_mk*.csv, found %d (use --mk)"
+                                % (run, len(found)))
+    return found[0]
+
+
+def theory(case, dt=None):
+    """Theory of a case on its comparison grid: dict time, cx, cz, vx, vz, t_compare (end of the
+    compared interval)."""
+    if case == "BallBowl2D":
+        traj, _ = ball_bowl.solve() if dt is None else ball_bowl.solve(slide_dt=dt)
+        t_compare = ball_bowl.T_END
+    elif case == "BoxTopple2D":
+        traj, log = box_topple.solve() if dt is None else box_topple.solve(dt=dt)
+        t_compare = box_topple.landing_time(log) or traj.t_end
+    elif case == "BoxWall2D":
+        traj, log = box_wall.solve() if dt is None else box_wall.solve(dt=dt)
+        t_compare = box_wall.landing_time(log) or traj.t_end
+    else:
+        raise ValueError("unknown case '%s' (expected one of %s)" % (case, ", ".join(CASES)))
+    t = ode.time_grid(t_compare, THEORY_DT_OUT)
+    s = traj.sample(t)
+    out = {"time": t, "t_compare": float(t_compare)}
+    for i, name in enumerate(["cx", "cz", "vx", "vz"]):
+        out[name] = s[:, i]
+    return out
+
+
+def theory_from_csv(path):
+    data = read_csv(path)
+    data["t_compare"] = float(data["time"][-1])
+    return data
+
+
+def _on_theory_grid(run, th):
+    """Run values interpolated on the theory times it covers: (mask, dict of arrays)."""
+    t_run = run["time"]
+    mask = (th["time"] >= t_run[0] - 1e-9) & (th["time"] <= t_run[-1] + 1e-9)
+    mask &= th["time"] <= th["t_compare"] + 1e-12
+    tt = th["time"][mask]
+    return mask, {k: np.interp(tt, t_run, run[k]) for k in ("cx", "cz", "vx", "vz")}
+
+
+def position_error_percent(run, th, length_scale):
+    """RMS |c_run - c_theory| over the compared interval, % of length_scale."""
+    mask, r = _on_theory_grid(run, th)
+    if not np.any(mask):
+        raise ValueError("the run does not overlap the compared interval")
+    d2 = (r["cx"] - th["cx"][mask])**2 + (r["cz"] - th["cz"][mask])**2
+    return 100.0 * math.sqrt(float(np.mean(d2))) / length_scale, _coverage(mask, th)
+
+
+def velocity_error_percent(run, th):
+    """RMS |v_run - v_theory| over the compared interval, % of the theory's peak speed there."""
+    mask, r = _on_theory_grid(run, th)
+    if not np.any(mask):
+        raise ValueError("the run does not overlap the compared interval")
+    inside = th["time"] <= th["t_compare"] + 1e-12
+    peak = float(np.max(np.hypot(th["vx"][inside], th["vz"][inside])))
+    d2 = (r["vx"] - th["vx"][mask])**2 + (r["vz"] - th["vz"][mask])**2
+    return 100.0 * math.sqrt(float(np.mean(d2))) / peak, _coverage(mask, th)
+
+
+def _coverage(mask, th):
+    inside = th["time"] <= th["t_compare"] + 1e-12
+    return float(np.count_nonzero(mask)) / float(np.count_nonzero(inside))
+
+
+def case_error(case, run, th):
+    """(error %, metric description, coverage) of one run against the theory."""
+    if case == "BallBowl2D":
+        err, cov = position_error_percent(run, th, ball_bowl.BOWL_RADIUS)
+        return err, "RMS centre position error, % of R", cov
+    err, cov = velocity_error_percent(run, th)
+    return err, "RMS centroid velocity error, % of the theory's peak speed", cov
+
+
+def compare(case, runs, th, mk=None):
+    """runs: {label: dir or csv}. Returns the result dict (also the JSON content)."""
+    result = {"case": case, "interval_s": [0.0, th["t_compare"]], "runs": {}}
+    for label, where in runs.items():
+        path = floating_csv(where, mk)
+        err, metric, cov = case_error(case, read_csv(path), th)
+        result["metric"] = metric
+        result["runs"][label] = {"file": path, "error_percent": err, "coverage": cov}
+    return result
+
+
+def plot(case, runs, th, png, mk=None):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    data = {label: read_csv(floating_csv(where, mk)) for label, where in runs.items()}
+    if case == "BallBowl2D":
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        a = np.linspace(math.pi, 2 * math.pi, 200)
+        ax.plot(ball_bowl.BOWL_RADIUS * np.cos(a), ball_bowl.BOWL_RADIUS * np.sin(a), color="0.5",
+                lw=2, label="bowl (R)")
+        ax.plot(th["cx"], th["cz"], "k-", lw=3, alpha=0.6, label="theory")
+        for label, d in data.items():
+            color, ls = MODEL_STYLES.get(label, (None, ":"))
+            keep = d["time"] <= th["t_compare"] + 1e-9
+            ax.plot(d["cx"][keep], d["cz"][keep], color=color, ls=ls, label=label)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("z (m)")
+        ax.set_title("%s: ball centre, t = 0-%.1f s" % (case, th["t_compare"]))
+        ax.legend(loc="upper center", ncol=4, fontsize=8)
+    else:
+        fig, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+        for ax, comp in zip(axes, ("vx", "vz")):
+            ax.plot(th["time"], th[comp], "k-", lw=3, alpha=0.6, label="theory")
+            for label, d in data.items():
+                color, ls = MODEL_STYLES.get(label, (None, ":"))
+                ax.plot(d["time"], d[comp], color=color, ls=ls, label=label)
+            ax.axvline(th["t_compare"], color="0.6", lw=0.8)
+            ax.set_ylabel("%s (m/s)" % comp)
+            ax.grid(alpha=0.3)
+        axes[0].legend(fontsize=8)
+        axes[0].set_title("%s: centroid velocity (line: theory landing)" % case)
+        axes[1].set_xlabel("t (s)")
+        axes[1].set_xlim(0, 1.25 * th["t_compare"])
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+def parse_runs(items):
+    runs = {}
+    for item in items:
+        label, sep, where = item.partition("=")
+        if not sep or not label or not where:
+            raise ValueError("--runs entries are LABEL=DIR, got '%s'" % item)
+        runs[label] = where
+    return runs
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description="Compare DEM runs with the theory (paper Figs. 4-5)")
+    p.add_argument("case", choices=CASES)
+    p.add_argument("--runs", nargs="+", required=True, metavar="LABEL=DIR")
+    p.add_argument("--theory", default="auto", help="auto (compute) or a theory CSV")
+    p.add_argument("--theory-dt", type=float, default=None, help="RK4 step of the theory, s")
+    p.add_argument("--mk", type=int, default=None, help="mkbound of the floating body")
+    p.add_argument("--png", required=True)
+    p.add_argument("--json", default=None)
+    a = p.parse_args(argv)
+    try:
+        runs = parse_runs(a.runs)
+        th = theory(a.case, a.theory_dt) if a.theory == "auto" else theory_from_csv(a.theory)
+        result = compare(a.case, runs, th, a.mk)
+    except (ValueError, OSError) as e:
+        print("compare_dem: error: %s" % e, file=sys.stderr)
+        return 2
+    plot(a.case, runs, th, a.png, a.mk)
+    print("%s: %s, t = 0-%.4f s" % (a.case, result["metric"], th["t_compare"]))
+    for label, r in result["runs"].items():
+        note = "" if r["coverage"] > 0.999 else "  (run covers %.0f %%)" % (100 * r["coverage"])
+        print("  %-10s %8.3f %%%s" % (label, r["error_percent"], note))
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(result, f, indent=2)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
