@@ -27,9 +27,9 @@ const char* toString(NormalSource s);
 /// Material of one mk (casedef <property>): Young_Modulus, PoissonRatio,
 /// Restitution_Coefficient, Kfric, Sfric.
 struct Material {
-    double youngModulus = 0;   ///< Pa
+    double youngModulus = 0;  ///< Pa
     double poissonRatio = 0;
-    double restitution = 1;    ///< 0 < e <= 1
+    double restitution = 1;  ///< 0 < e <= 1
     double kineticFriction = 0;
     double staticFriction = 0;  ///< defaults to kineticFriction when not given
 };
@@ -72,6 +72,14 @@ struct BodyView {
     /// Every force on the body other than contact: M g + fluid force + external force (N). The
     /// modified model's static-friction test uses its tangential part (paper eq. 6).
     Vec3 nonContactForce = Vec3::Zero();
+    /// Velocities of the state that these forces will advance, when it is not the evaluation
+    /// state: the symplectic corrector evaluates at the predicted state but advances state n
+    /// (notes §6.1). The static-friction slip damping (paper eq. 7, first case) acts on the slip
+    /// of the advanced state, so a slip left by the predictor's kinetic step is removed instead
+    /// of being carried over (doc/theory.md "Static friction in the predictor-corrector").
+    bool advancesOtherState = false;
+    Vec3 advancedLinearVelocity = Vec3::Zero();
+    Vec3 advancedAngularVelocity = Vec3::Zero();
 };
 
 /// Contact state of a particle (output, VTK array "ContactState").
@@ -93,20 +101,19 @@ struct ContactResult {
 };
 
 class ContactModel {
-public:
+  public:
     virtual ~ContactModel() = default;
     virtual DemModel model() const = 0;
     /// Computes the contact forces at the state given by particles and bodies. dtForce is the
     /// velocity-update step the forces act over (dt/2 in the symplectic predictor, dt in the
-    /// corrector, notes §8.2 DemDtForce). Floating and moving particles are re-binned on every call;
-    /// fixed particles were binned once by makeContactModel.
+    /// corrector, notes §8.2 DemDtForce). Floating and moving particles are re-binned on every
+    /// call; fixed particles were binned once by makeContactModel.
     virtual void compute(const ParticleView& particles, const std::vector<BodyView>& bodies,
                          double dtForce, ContactResult& result) = 0;
 };
 
 /// Builds the model and its neighbour structures (fixed particles binned once).
 std::unique_ptr<ContactModel> makeContactModel(const ContactSetup& setup,
-                                               const ParticleView& initial,
-                                               std::size_t bodyCount);
+                                               const ParticleView& initial, std::size_t bodyCount);
 
 }  // namespace blocksph::dem

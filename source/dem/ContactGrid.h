@@ -1,0 +1,129 @@
+#pragma once
+// Cell grid for the DEM neighbour search (notes §1.4 in spirit: cells of size >= the contact reach,
+// so every partner within reach lies in the 3x3x3 block of cells around a sphere; 3x1x3 in 2D,
+// where every particle has the same y). Sparse: only occupied cells are stored, so a long flume
+// costs memory for its particles, not for its bounding box.
+//
+// Deterministic: particles of a cell are kept in increasing index order and cells are visited in a
+// fixed order, so the candidate sequence of a sphere never depends on the thread count.
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "common/Vec.h"
+#include "dem/ContactModel.h"
+
+namespace blocksph::dem {
+
+class ContactGrid {
+  public:
+    ContactGrid() = default;
+    ContactGrid(double cellSize, bool is2D);
+
+    /// Bins the particles listed in indices (into the array pos). Replaces what was binned.
+    void bin(const Vec3* pos, const std::vector<std::uint32_t>& indices);
+
+    /// Calls visit(j) for every binned particle j in the cells around x (a superset of the
+    /// particles within cellSize of x), in a fixed order.
+    template <class Visit>
+    void forEachCandidate(const Vec3& x, Visit&& visit) const {
+        const CellCoord c = cellOf(x);
+        const int yRange = is2D_ ? 0 : 1;
+        for (int dx = -1; dx <= 1; ++dx) {
+            for (int dy = -yRange; dy <= yRange; ++dy) {
+                for (int dz = -1; dz <= 1; ++dz) {
+                    const auto found = cells_.find(key({c.x + dx, c.y + dy, c.z + dz}));
+                    if (found == cells_.end()) {
+                        continue;
+                    }
+                    for (std::uint32_t k = found->second.begin; k < found->second.end; ++k) {
+                        visit(sorted_[k]);
+                    }
+                }
+            }
+        }
+    }
+
+    double cellSize() const { return cellSize_; }
+    std::size_t size() const { return sorted_.size(); }
+
+  private:
+    struct CellCoord {
+        std::int64_t x, y, z;
+    };
+    struct Range {
+        std::uint32_t begin = 0, end = 0;
+    };
+    CellCoord cellOf(const Vec3& x) const;
+    static std::uint64_t key(const CellCoord& c);
+
+    double cellSize_ = 1;
+    double inverseCellSize_ = 1;
+    bool is2D_ = false;
+    std::vector<std::uint32_t> sorted_;  ///< particle indices sorted by (cell key, index)
+    std::unordered_map<std::uint64_t, Range> cells_;
+};
+
+/// The DEM neighbour search of both models (design: fixed particles binned once, moving and
+/// floating particles re-binned on every compute). For a block sphere i it visits the non-fluid
+/// particles j of other bodies (or of no body) with |x_i - x_j| < reach.
+class ContactNeighbours {
+  public:
+    ContactNeighbours() = default;
+    /// Classifies the particles of initial (types and bodies are fixed for the run) and bins the
+    /// fixed ones. reach > 0.
+    ContactNeighbours(const ParticleView& initial, double reach, bool is2D);
+
+    /// Re-bins the moving and floating particles at their current positions.
+    void rebin(const ParticleView& particles);
+
+    /// Calls visit(j, r_ij, |r_ij|) with r_ij = x_i - x_j for every candidate partner of block
+    /// sphere i within reach: fixed particles first, then moving and floating ones, each in a
+    /// fixed order.
+    template <class Visit>
+    void forEachPartner(const ParticleView& particles, std::uint32_t i, Visit&& visit) const {
+        const Vec3& xi = particles.pos[i];
+        const int bodyI = particles.body[i];
+        const auto filter = [&](std::uint32_t j) {
+            if (particles.body[j] == bodyI) {
+                return;  // own body (also excludes i itself)
+            }
+            const Vec3 rij = xi - particles.pos[j];
+            const double r = rij.norm();
+            if (r < reach_) {
+                visit(j, rij, r);
+            }
+        };
+        fixedGrid_.forEachCandidate(xi, filter);
+        dynamicGrid_.forEachCandidate(xi, filter);
+    }
+
+    /// Floating particles with a body, in increasing index order.
+    const std::vector<std::uint32_t>& blockSpheres() const { return blockSpheres_; }
+    std::size_t particleCount() const { return particleCount_; }
+    double reach() const { return reach_; }
+
+  private:
+    double reach_ = 0;
+    std::size_t particleCount_ = 0;
+    std::vector<std::uint32_t> blockSpheres_;
+    std::vector<std::uint32_t> dynamicBoundaries_;  ///< moving and floating, index order
+    ContactGrid fixedGrid_;
+    ContactGrid dynamicGrid_;
+};
+
+/// Below these sizes a loop runs on one thread: waking a team costs more than the work (a
+/// DEM-only case with one small body computes contacts thousands of times per second). The result
+/// does not depend on it (deterministic either way).
+constexpr std::size_t kMinParallelSpheres = 128;
+constexpr std::size_t kMinParallelRecords = 512;
+
+/// Throws std::invalid_argument when an array the models need is missing (pos, vel, type, body,
+/// boundaryGroup, material).
+void checkParticleView(const ParticleView& particles);
+
+/// Sizes every array of result for n particles and bodyCount bodies and zeroes it; dtLimit =
+/// infinity, maxOverlapRatio = 0.
+void resetContactResult(std::size_t n, std::size_t bodyCount, ContactResult& result);
+
+}  // namespace blocksph::dem

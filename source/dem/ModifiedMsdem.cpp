@@ -1,0 +1,388 @@
+#include "dem/ModifiedMsdem.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace blocksph::dem {
+
+namespace {
+
+/// Reach of the search: a sphere resting on a flat lattice sees every partner under its tent
+/// (vertical dp, lateral < dp: r < sqrt(2) dp < 1.5 dp).
+constexpr double kReachFactor = 1.5;
+constexpr double kHertzExponent = 1.5;
+constexpr double kDampingExponent = 0.25;
+/// d(k delta^1.5)/d delta = 1.5 k delta^0.5.
+constexpr double kLocalStiffnessFactor = 1.5;
+constexpr double kCollisionMassExponent = 0.4;
+constexpr double kCollisionSpeedExponent = -0.2;
+
+int partnerKey(int bodyJ, int groupJ) {
+    return bodyJ >= 0 ? -(bodyJ + 1) : groupJ;
+}
+
+Vec3 rigidVelocityAt(const std::vector<BodyView>& bodies, int body, const Vec3& point) {
+    const BodyView& b = bodies[static_cast<std::size_t>(body)];
+    return b.linearVelocity + b.angularVelocity.cross(point - b.center);
+}
+
+}  // namespace
+
+ModifiedMsdem::ModifiedMsdem(const ContactSetup& setup, const ParticleView& initial,
+                             std::size_t bodyCount)
+    : setup_(setup),
+      bodyCount_(bodyCount),
+      neighbours_(initial, kReachFactor * setup.dp, setup.is2D) {
+    laws_ = PairLawTable(setup.materials, materialsInUse(initial, setup.materials.size()),
+                         kModifiedRadiusFactor * setup.dp, DampingFormula::ConsistentPiSquared);
+    const Vec3f* normals = setup.normals == NormalSource::Geometric ? initial.normalGeometric
+                                                                    : initial.normalEstimated;
+    if (initial.n > 0 && !normals) {
+        throw std::invalid_argument(std::string("dem: the modified model needs the ") +
+                                    toString(setup.normals) + " normals");
+    }
+}
+
+Vec3 ModifiedMsdem::contactPointOf(const ParticleView& particles,
+                                   const SurfaceRecord& record) const {
+    // On the virtual surface, midway through the overlap.
+    return particles.pos[record.i] - (0.5 * setup_.dp - 0.5 * record.overlap) * record.normal;
+}
+
+Vec3 ModifiedMsdem::partnerVelocityAt(const ParticleView& particles,
+                                      const std::vector<BodyView>& bodies,
+                                      const SurfaceRecord& record, const Vec3& point) {
+    if (record.partnerBody >= 0) {
+        return rigidVelocityAt(bodies, record.partnerBody, point);
+    }
+    return particles.vel[record.j].cast<double>();  // motion velocity of the boundary particle
+}
+
+double ModifiedMsdem::pairMass(const std::vector<BodyView>& bodies, int bodyI,
+                               int partnerBody) const {
+    const double massI = bodies[static_cast<std::size_t>(bodyI)].mass;
+    if (partnerBody < 0) {
+        return massI;  // a wall does not move: the body's own mass (notes §14, not M/2)
+    }
+    const double massJ = bodies[static_cast<std::size_t>(partnerBody)].mass;
+    return massI * massJ / (massI + massJ);
+}
+
+std::size_t ModifiedMsdem::aggregateOf(int body, int partner, int partnerBody) {
+    auto& list = bodyAggregates_[static_cast<std::size_t>(body)];
+    for (std::size_t a : list) {
+        if (aggregates_[a].partner == partner) {
+            return a;
+        }
+    }
+    PartnerAggregate aggregate;
+    aggregate.body = body;
+    aggregate.partner = partner;
+    aggregate.partnerBody = partnerBody;
+    aggregates_.push_back(aggregate);
+    list.push_back(aggregates_.size() - 1);
+    return aggregates_.size() - 1;
+}
+
+// Pass 1a: the candidates of every block sphere, their overlaps with the virtual surfaces and the
+// normalised tent weights (design point 4, pass 1).
+void ModifiedMsdem::findSurfaceRecords(const ParticleView& particles) {
+    const double dp = setup_.dp;
+    const double radius = 0.5 * dp;
+    const bool geometric = setup_.normals == NormalSource::Geometric;
+    const Vec3f* normals = geometric ? particles.normalGeometric : particles.normalEstimated;
+    if (particles.n > 0 && !normals) {
+        throw std::invalid_argument("dem: the ParticleView lacks the normals of the setup");
+    }
+    const float* offsets = geometric ? particles.surfaceOffset : nullptr;
+    const auto& spheres = neighbours_.blockSpheres();
+
+    buffers_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    for (ThreadBuffer& buffer : buffers_) {  // all of them: the team may be smaller than before
+        buffer.records.clear();
+    }
+#pragma omp parallel if (spheres.size() >= kMinParallelSpheres)
+    {
+        ThreadBuffer& buffer = buffers_[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
+        for (std::size_t s = 0; s < spheres.size(); ++s) {
+            const std::uint32_t i = spheres[s];
+            auto& candidates = buffer.candidates;
+            candidates.clear();
+            neighbours_.forEachPartner(particles, i, [&](std::uint32_t j, const Vec3& rij, double) {
+                Vec3 n = normals[j].cast<double>();
+                const double length = n.norm();
+                if (!(length > 0)) {
+                    return;  // no surface here (deep inside a solid)
+                }
+                n /= length;
+                const double along = rij.dot(n);
+                if (along <= 0) {
+                    return;  // i is behind j's surface
+                }
+                const double offset = offsets ? static_cast<double>(offsets[j]) : radius;
+                const double lateral = (rij - along * n).norm();
+                Candidate c;
+                c.j = j;
+                c.partner = partnerKey(particles.body[j], particles.boundaryGroup[j]);
+                c.normal = n;
+                c.overlap = offset + radius - along;  // -gap
+                c.tent = std::max(0.0, 1.0 - lateral / dp);
+                candidates.push_back(c);
+            });
+            const Vec3 vi = particles.vel[i].cast<double>();
+            for (const Candidate& c : candidates) {
+                if (!(c.tent > 0)) {
+                    continue;
+                }
+                // W_ij: the tents of the same flat surface of the same partner (the candidate
+                // itself included), contact or not, so a contact joining at zero overlap changes
+                // the force continuously.
+                double surfaceTent = 0;
+                for (const Candidate& k : candidates) {
+                    if (k.partner == c.partner && k.normal.dot(c.normal) > kSameSurfaceCosine) {
+                        surfaceTent += k.tent;
+                    }
+                }
+                SurfaceRecord record;
+                record.i = i;
+                record.j = c.j;
+                record.partner = c.partner;
+                record.partnerBody = particles.body[c.j];
+                record.normal = c.normal;
+                record.overlap = c.overlap;
+                record.weight = c.tent / surfaceTent;
+                record.relativeVelocity = vi - particles.vel[c.j].cast<double>();
+                record.normalSpeed = record.relativeVelocity.dot(c.normal);
+                buffer.records.push_back(record);
+            }
+        }
+    }
+    // Thread order = block-sphere index order with the static schedule: deterministic.
+    records_.clear();
+    for (const ThreadBuffer& buffer : buffers_) {
+        records_.insert(records_.end(), buffer.records.begin(), buffer.records.end());
+    }
+}
+
+// Serial: N_I per (body, partner), counted over distinct block spheres (records come grouped by i).
+void ModifiedMsdem::aggregatePartners(const ParticleView& particles) {
+    aggregates_.clear();
+    bodyAggregates_.assign(bodyCount_, {});
+    for (SurfaceRecord& record : records_) {
+        const int body = particles.body[record.i];
+        record.aggregate = aggregateOf(body, record.partner, record.partnerBody);
+        PartnerAggregate& aggregate = aggregates_[record.aggregate];
+        const int sphere = static_cast<int>(record.i);
+        if (aggregate.lastNearSphere != sphere) {
+            aggregate.lastNearSphere = sphere;
+            ++aggregate.nearSpheres;
+        }
+        if (record.overlap > 0 && aggregate.lastContactSphere != sphere) {
+            aggregate.lastContactSphere = sphere;
+            ++aggregate.contactSpheres;
+        }
+    }
+}
+
+// Pass 1b: f_n,ij = w_ij max(0, k_n delta^1.5 - c_n delta^0.25 v_n) n_j (paper eq. 4, clipped),
+// m* shared over the N_I contacts of the body with the partner; and the time-step limits.
+void ModifiedMsdem::computeNormalForces(const ParticleView& particles,
+                                        const std::vector<BodyView>& bodies) {
+    const double dp = setup_.dp;
+    const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(records_.size());
+#pragma omp parallel for schedule(static) if (records_.size() >= kMinParallelRecords)
+    for (std::ptrdiff_t r = 0; r < count; ++r) {
+        SurfaceRecord& record = records_[static_cast<std::size_t>(r)];
+        const PartnerAggregate& aggregate = aggregates_[record.aggregate];
+        const PairLaw& law = laws_(particles.material[record.i], particles.material[record.j]);
+        const double mass = pairMass(bodies, particles.body[record.i], record.partnerBody);
+        record.dtLimit = std::numeric_limits<double>::infinity();
+        record.normalMagnitude = 0;
+        if (record.overlap > 0) {
+            const double reducedMass = mass / aggregate.contactSpheres;
+            const double damping = law.dampingFactor * std::sqrt(reducedMass * law.stiffness);
+            const double elastic = law.stiffness * std::pow(record.overlap, kHertzExponent);
+            const double viscous =
+                damping * std::pow(record.overlap, kDampingExponent) * record.normalSpeed;
+            record.normalMagnitude = record.weight * std::max(0.0, elastic - viscous);
+            // Resting contacts keep this limit: it does not vanish with v_n (notes §8.3.5).
+            const double localStiffness =
+                kLocalStiffnessFactor * law.stiffness * std::sqrt(record.overlap);
+            record.dtLimit = kStiffnessDtFactor * std::sqrt(reducedMass / localStiffness);
+        }
+        if (record.normalSpeed < 0) {
+            // Approaching: m* shared over every sphere of the body near that partner (>= the
+            // contacts, so conservative for a flat face about to land).
+            const double speed = -record.normalSpeed;
+            const double approachMass = mass / aggregate.nearSpheres;
+            const double collisionTime =
+                kHertzCollisionTimeCoefficient *
+                std::pow(approachMass / law.stiffness, kCollisionMassExponent) *
+                std::pow(speed, kCollisionSpeedExponent);
+            record.dtLimit = std::min({record.dtLimit, collisionTime / kStepsPerCollision,
+                                       kMaxClosingPerStep * dp / speed});
+        }
+    }
+    for (const SurfaceRecord& record : records_) {  // serial: fixed summation order
+        aggregates_[record.aggregate].normalForce += record.normalMagnitude * record.normal;
+    }
+}
+
+// F* of each (body, partner): every force on the body but friction (paper eq. 6). Block-block:
+// the force that would give I the relative acceleration of I against J, m* (F*_I/M_I - F*_J/M_J).
+void ModifiedMsdem::computeTrialForces(const std::vector<BodyView>& bodies) {
+    for (PartnerAggregate& aggregate : aggregates_) {
+        const BodyView& bodyI = bodies[static_cast<std::size_t>(aggregate.body)];
+        const Vec3 trialI = bodyI.nonContactForce + aggregate.normalForce;
+        if (aggregate.partnerBody < 0) {
+            aggregate.trialForce = trialI;
+            continue;
+        }
+        const BodyView& bodyJ = bodies[static_cast<std::size_t>(aggregate.partnerBody)];
+        Vec3 trialJ = bodyJ.nonContactForce;
+        for (std::size_t a : bodyAggregates_[static_cast<std::size_t>(aggregate.partnerBody)]) {
+            if (aggregates_[a].partnerBody == aggregate.body) {
+                trialJ += aggregates_[a].normalForce;
+            }
+        }
+        const double reducedMass = bodyI.mass * bodyJ.mass / (bodyI.mass + bodyJ.mass);
+        aggregate.trialForce = reducedMass * (trialI / bodyI.mass - trialJ / bodyJ.mass);
+    }
+}
+
+// Pass 2: friction per contact (paper eqs. 6 and 7).
+void ModifiedMsdem::computeFriction(const ParticleView& particles,
+                                    const std::vector<BodyView>& bodies, double dtForce) {
+    const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(records_.size());
+#pragma omp parallel for schedule(static) if (records_.size() >= kMinParallelRecords)
+    for (std::ptrdiff_t r = 0; r < count; ++r) {
+        SurfaceRecord& record = records_[static_cast<std::size_t>(r)];
+        record.friction = Vec3::Zero();
+        record.isStatic = false;
+        if (!(record.overlap > 0)) {
+            continue;
+        }
+        const PartnerAggregate& aggregate = aggregates_[record.aggregate];
+        const BodyView& body = bodies[static_cast<std::size_t>(aggregate.body)];
+        const PairLaw& law = laws_(particles.material[record.i], particles.material[record.j]);
+        const Mat3 projector = Mat3::Identity() - record.normal * record.normal.transpose();
+        const double totalNormal = aggregate.normalForce.norm();
+        const Vec3 trialTangential =
+            totalNormal > 0
+                ? Vec3(projector * aggregate.trialForce * record.normalMagnitude / totalNormal)
+                : Vec3::Zero();  // eq. 6
+        // Slip at the contact point p on the virtual surface (the point the friction acts at):
+        // the rigid velocity there, so the slip damping below is dissipative for rolling and
+        // rocking too (the sphere centre's velocity differs from p's by omega x (p - x_i)).
+        const Vec3 contactPoint = contactPointOf(particles, record);
+        const Vec3 slipVelocity =
+            projector * (rigidVelocityAt(bodies, aggregate.body, contactPoint) -
+                         partnerVelocityAt(particles, bodies, record, contactPoint));
+        const double slipSpeed = slipVelocity.norm();
+        const double staticCap = law.staticFriction * record.normalMagnitude;
+        if (trialTangential.norm() < staticCap && slipSpeed < setup_.staticSpeedThreshold) {
+            // eq. 7, static: cancel the trial force and damp the residual slip.
+            Vec3 friction = -trialTangential;
+            // The slip to damp is that of the state these forces advance (BodyView).
+            const Vec3 arm = contactPoint - body.center;
+            const Vec3 dampedSlip =
+                body.advancesOtherState
+                    ? Vec3(projector *
+                           (body.advancedLinearVelocity + body.advancedAngularVelocity.cross(arm) -
+                            partnerVelocityAt(particles, bodies, record, contactPoint)))
+                    : slipVelocity;
+            const double dampedSpeed = dampedSlip.norm();
+            if (dampedSpeed > 0) {
+                const Vec3 direction = dampedSlip / dampedSpeed;
+                const Vec3 armCrossT = arm.cross(direction);
+                const double inverseMass =
+                    1.0 / body.mass + armCrossT.dot(body.inverseInertiaWorld * armCrossT);
+                const double effectiveMass = 1.0 / inverseMass / aggregate.contactSpheres;
+                friction -= kStaticSlipDamping * effectiveMass / dtForce * dampedSlip;
+            }
+            const double magnitude = friction.norm();
+            if (magnitude > staticCap) {
+                friction *= staticCap / magnitude;  // the cap binds: kinetic this step
+            } else {
+                record.isStatic = true;
+            }
+            record.friction = friction;
+            continue;
+        }
+        // eq. 7, kinetic: Coulomb against the slip (against the trial force when not slipping).
+        const double kineticMagnitude = law.kineticFriction * record.normalMagnitude;
+        const double trialNorm = trialTangential.norm();
+        if (slipSpeed > 0) {
+            record.friction = -kineticMagnitude / slipSpeed * slipVelocity;
+        } else if (trialNorm > 0) {
+            record.friction = -kineticMagnitude / trialNorm * trialTangential;
+        }
+    }
+}
+
+// Serial sums in record order: bodies, particles, states, limits.
+void ModifiedMsdem::sumResults(const ParticleView& particles, const std::vector<BodyView>& bodies,
+                               ContactResult& result) const {
+    const double dp = setup_.dp;
+    int lastContactSphere = -1;
+    int lastStaticSphere = -1;
+    for (const SurfaceRecord& record : records_) {
+        result.dtLimit = std::min(result.dtLimit, record.dtLimit);
+        if (!(record.overlap > 0)) {
+            continue;
+        }
+        const std::size_t body = static_cast<std::size_t>(particles.body[record.i]);
+        result.maxOverlapRatio = std::max(result.maxOverlapRatio, record.overlap / dp);
+        const Vec3 normalForce = record.normalMagnitude * record.normal;
+        // Lever arm to the contact point on the virtual surface, midway through the overlap.
+        const Vec3 contactPoint = contactPointOf(particles, record);
+        const Vec3 arm = contactPoint - bodies[body].center;
+        result.normalForce[body] += normalForce;
+        result.frictionForce[body] += record.friction;
+        result.normalTorque[body] += arm.cross(normalForce);
+        result.frictionTorque[body] += arm.cross(record.friction);
+        const Vec3 total = normalForce + record.friction;
+        result.particleForce[record.i] += total.cast<float>();
+        if (record.partnerBody < 0) {
+            result.particleForce[record.j] -= total.cast<float>();
+        }
+        const ContactState state = record.isStatic ? ContactState::Static : ContactState::Kinetic;
+        for (std::uint32_t p : {record.i, record.j}) {
+            result.particleState[p] = std::max(result.particleState[p], state);
+        }
+        const int sphere = static_cast<int>(record.i);
+        if (sphere != lastContactSphere) {
+            lastContactSphere = sphere;
+            ++result.contacts[body];
+        }
+        if (record.isStatic && sphere != lastStaticSphere) {
+            lastStaticSphere = sphere;
+            ++result.staticContacts[body];
+        }
+    }
+}
+
+void ModifiedMsdem::compute(const ParticleView& particles, const std::vector<BodyView>& bodies,
+                            double dtForce, ContactResult& result) {
+    if (bodies.size() != bodyCount_) {
+        throw std::invalid_argument("dem: body count differs from the one the model was built for");
+    }
+    if (!(dtForce > 0) || !std::isfinite(dtForce)) {
+        throw std::invalid_argument("dem: dtForce must be positive and finite");
+    }
+    neighbours_.rebin(particles);
+    resetContactResult(particles.n, bodyCount_, result);
+    findSurfaceRecords(particles);
+    aggregatePartners(particles);
+    computeNormalForces(particles, bodies);
+    computeTrialForces(bodies);
+    computeFriction(particles, bodies, dtForce);
+    sumResults(particles, bodies, result);
+}
+
+}  // namespace blocksph::dem
