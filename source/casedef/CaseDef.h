@@ -372,6 +372,9 @@ struct ExecutionParameters {
     int rigidAlgorithm = 1;  ///< 0 collision-free, 1 SPH, 2 DEM
     int demModel = 2;        ///< 1 original (Canelas 2016), 2 modified (paper); BlockSPH key
     int demNormals = 1;      ///< 1 geometric, 2 estimated; BlockSPH key
+    /// Modified MSDEM damping from the restitution: 1 linear (paper: sqrt(pi^2 + ln^2 e)),
+    /// 2 hertz (calibrated so a Hertz impact rebounds with exactly e); BlockSPH key
+    int demDamping = 1;
     std::optional<double> staticSpeedThreshold;  ///< m/s, default c0/10000; BlockSPH key
     double ftPause = 0;
     double coefDtMin = 0.05;

@@ -117,6 +117,10 @@ const std::map<std::string, ParamSetter>& parameterTable() {
          [](P& p, const I& in) {
              p.demNormals = in.named({"geometric", "estimated"}, "1 or geometric, 2 or estimated");
          }},
+        {"DemDamping",
+         [](P& p, const I& in) {
+             p.demDamping = in.named({"linear", "hertz"}, "1 or linear, 2 or hertz");
+         }},
         {"StaticSpeedThreshold",
          [](P& p, const I& in) { p.staticSpeedThreshold = in.positive("a speed > 0 (m/s)"); }},
         {"FtPause", [](P& p, const I& in) { p.ftPause = in.atLeast(0, "a time >= 0 (s)"); }},

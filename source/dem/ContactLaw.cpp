@@ -13,6 +13,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kHertzPrefactor = 4.0 / 3.0;
 /// lim_{e -> 0} D(e) = 2: critical damping of the linear spring.
 constexpr double kCriticalDampingFactor = 2.0;
+/// Below this restitution the calibrated damping is that of e = 1e-3 (a practically dead impact).
+constexpr double kMinCalibratedRestitution = 1e-3;
 
 void checkMaterial(const Material& m, std::size_t index) {
     const std::string where = "material " + std::to_string(index) + ": ";
@@ -41,6 +43,8 @@ const char* toString(DampingFormula f) {
             return "dualsphysics-pi";
         case DampingFormula::ConsistentPiSquared:
             return "consistent-pi-squared";
+        case DampingFormula::HertzCalibrated:
+            return "hertz-calibrated";
     }
     return "unknown";
 }
@@ -65,7 +69,51 @@ double pairStaticFriction(const Material& a, const Material& b) {
     return 0.5 * (a.staticFriction + b.staticFriction);
 }
 
+double hertzRestitution(double damping) {
+    // Scaled impact: x(0) = 0, x'(0) = 1, x'' = -x^1.5 - D x^0.25 x' while the force is
+    // compressive; the contact ends when x returns to 0 or the force reaches zero (after which
+    // the sphere flies free with its velocity at that instant).
+    constexpr double kStep = 2e-4;  // the undamped contact lasts about 3.2 time units
+    constexpr int kMaxSteps = 1000000;
+    auto force = [damping](double x, double v) {
+        const double xp = std::max(x, 0.0);
+        return std::max(0.0, xp * std::sqrt(xp) + damping * std::sqrt(std::sqrt(xp)) * v) * -1.0;
+    };
+    double x = 0, v = 1;
+    for (int n = 0; n < kMaxSteps; ++n) {
+        const double k1x = v, k1v = force(x, v);
+        const double k2x = v + 0.5 * kStep * k1v, k2v = force(x + 0.5 * kStep * k1x, k2x);
+        const double k3x = v + 0.5 * kStep * k2v, k3v = force(x + 0.5 * kStep * k2x, k3x);
+        const double k4x = v + kStep * k3v, k4v = force(x + kStep * k3x, k4x);
+        x += kStep / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+        v += kStep / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+        if (v < 0 && (x <= 0 || force(x, v) == 0.0)) {
+            return -v;
+        }
+    }
+    return 0.0;  // (not reached for D < 10: the contact always ends)
+}
+
+double hertzDampingFactor(double restitution) {
+    if (restitution >= 1) {
+        return 0.0;
+    }
+    // hertzRestitution decreases with D; e(2) is about 0.1, e(20) below 1e-3.
+    double lo = 0, hi = 2;
+    while (hertzRestitution(hi) > restitution && hi < 1e3) {
+        hi *= 2;
+    }
+    for (int it = 0; it < 60 && hi - lo > 1e-12; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (hertzRestitution(mid) > restitution ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
 double dampingFactor(double restitution, DampingFormula formula) {
+    if (formula == DampingFormula::HertzCalibrated) {
+        return hertzDampingFactor(std::max(restitution, kMinCalibratedRestitution));
+    }
     if (restitution <= 0) {
         return kCriticalDampingFactor;
     }

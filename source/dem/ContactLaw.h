@@ -21,6 +21,10 @@ enum class DampingFormula {
     DualSphysicsPi = 1,
     /// Linear-spring critical-damping ratio: c_n = -2 ln(e) sqrt(m* k_n) / sqrt(pi^2 + ln^2 e).
     ConsistentPiSquared = 2,
+    /// D(e) calibrated for the Hertz law itself (k delta^1.5 - c delta^0.25 v, never attractive):
+    /// the impact then rebounds with exactly e (the linear-spring formula gives more, e.g. 0.58
+    /// for e = 0.5). See hertzRestitution.
+    HertzCalibrated = 3,
 };
 const char* toString(DampingFormula f);
 
@@ -41,6 +45,14 @@ double pairStaticFriction(const Material& a, const Material& b);
 /// D = -2 ln(e) / sqrt(pi + ln^2 e) or -2 ln(e) / sqrt(pi^2 + ln^2 e). e = 1 gives 0; e -> 0 tends
 /// to 2 (critical damping of the linear spring), which is returned for e <= 0.
 double dampingFactor(double restitution, DampingFormula formula);
+
+/// Restitution of one impact under m x'' = -k x^1.5 - D sqrt(m k) x^0.25 x' with the force
+/// clipped at >= 0. It depends on D only (scaling x by (m v0^2/k)^0.4 removes m, k and the impact
+/// speed v0); integrated with RK4 in the scaled variables.
+double hertzRestitution(double dampingFactor);
+
+/// The D with hertzRestitution(D) = e (bisection, |error| < 1e-9 in e).
+double hertzDampingFactor(double restitution);
 
 /// Damping constant c = D(e) sqrt(m* k_n) (N s/m^1.25 with the delta^0.25 factor of the law).
 double dampingConstant(double restitution, double stiffness, double reducedMass,

@@ -44,6 +44,10 @@ struct ContactSetup {
     /// StaticSpeedThreshold).
     double staticSpeedThreshold = 0;
     std::vector<Material> materials;  ///< indexed by ParticleView::material
+    /// Modified model only: damping calibrated so that a Hertz impact rebounds with exactly the
+    /// restitution coefficient (parameter DemDamping = hertz), instead of the paper's
+    /// linear-spring formula with sqrt(pi^2 + ln^2 e) (DemDamping = linear, the default).
+    bool calibratedDamping = false;
 };
 
 /// The particles as the contact model sees them (arrays of size n; fluid particles are ignored).

@@ -38,7 +38,9 @@ ModifiedMsdem::ModifiedMsdem(const ContactSetup& setup, const ParticleView& init
       bodyCount_(bodyCount),
       neighbours_(initial, kReachFactor * setup.dp, setup.is2D) {
     laws_ = PairLawTable(setup.materials, materialsInUse(initial, setup.materials.size()),
-                         kModifiedRadiusFactor * setup.dp, DampingFormula::ConsistentPiSquared);
+                         kModifiedRadiusFactor * setup.dp,
+                         setup.calibratedDamping ? DampingFormula::HertzCalibrated
+                                                 : DampingFormula::ConsistentPiSquared);
     const Vec3f* normals = setup.normals == NormalSource::Geometric ? initial.normalGeometric
                                                                     : initial.normalEstimated;
     if (initial.n > 0 && !normals) {

@@ -1,7 +1,9 @@
 // Determinism across thread counts and the restitution of a single sphere dropped on a floor,
 // integrated by a tiny explicit integrator in the test.
 #include <gtest/gtest.h>
+
 #include <omp.h>
+#include "dem/ContactLaw.h"
 
 #include <algorithm>
 #include <cmath>
@@ -101,7 +103,8 @@ TEST(Determinism, RepeatedComputeIsIdentical) {
 /// Drops a single-sphere body (no gravity) at speed v0 onto the floor particle under it and
 /// integrates the contact (symplectic Euler, dt = collision time / 1000) until it leaves:
 /// the measured restitution is the rebound speed over the impact speed.
-double measuredRestitution(DemModel model, double restitution, double impactSpeed) {
+double measuredRestitution(DemModel model, double restitution, double impactSpeed,
+                           bool calibrated = false) {
     test::Scene scene;
     scene.addFloor(2, 2);
     const double mass = 0.1;
@@ -109,7 +112,8 @@ double measuredRestitution(DemModel model, double restitution, double impactSpee
     const int b = scene.addBody(mass, start);
     const std::size_t sphere = scene.addSphere(b, start);
     scene.setBodyVelocity(b, Vec3(0, 0, -impactSpeed));
-    const ContactSetup setup = test::testSetup(model, false, restitution);
+    ContactSetup setup = test::testSetup(model, false, restitution);
+    setup.calibratedDamping = calibrated;
     const ParticleView view = scene.view();
     auto contact = makeContactModel(setup, view, 1);
     const double k = test::referenceStiffness(0.25);  // the softer of the two: longer contact
@@ -145,6 +149,27 @@ TEST(Restitution, SingleSphereDroppedOnFloor) {
         EXPECT_LT(original, modified);  // notes §8.3.1
         EXPECT_NEAR(measuredRestitution(DemModel::Modified, e, 0.05), modified, 1e-3);
     }
+}
+
+// DemDamping = hertz: the damping calibrated on the Hertz law itself gives back the input e
+// (within 1e-3, the accuracy of this test's integrator), at any impact speed.
+TEST(Restitution, CalibratedHertzDampingGivesTheInputRestitution) {
+    for (double e : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+        for (double speed : {0.05, 0.5}) {
+            const double measured = measuredRestitution(DemModel::Modified, e, speed, true);
+            std::printf(
+                "[ restitution ] input %.2f  modified (hertz-calibrated) %.4f at %.2f m/s\n", e,
+                measured, speed);
+            EXPECT_NEAR(measured, e, 1e-3);
+        }
+    }
+}
+
+TEST(Restitution, HertzRestitutionInvertsTheCalibration) {
+    for (double e : {0.05, 0.2, 0.5, 0.8, 0.99}) {
+        EXPECT_NEAR(hertzRestitution(hertzDampingFactor(e)), e, 1e-8);
+    }
+    EXPECT_NEAR(hertzRestitution(0.0), 1.0, 1e-6);  // undamped Hertz contact is elastic
 }
 
 }  // namespace
