@@ -1,6 +1,166 @@
-// Placeholder until the solver lands (issue 3).
+// blocksph: runs a case that gencase resolved (OUT/NAME.xml + OUT/NAME.bsp). This build runs
+// DEM-only cases (rigid blocks on solid boundaries, no fluid); the fluid solver is issue 4.
+#include <omp.h>
+
 #include <cstdio>
-int main() {
-    std::fputs("blocksph: the solver is not built yet\n", stderr);
-    return 1;
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "common/InputError.h"
+#include "solver/RunCase.h"
+
+namespace {
+
+using blocksph::ExitCode;
+using blocksph::InputError;
+using blocksph::solver::CommandLineOverrides;
+
+constexpr const char* kUsage = R"(usage: blocksph OUT/NAME OUTDIR [options]
+
+Runs the case that gencase wrote as OUT/NAME.xml (resolved case) and OUT/NAME.bsp (particles)
+and writes into OUTDIR (created; result files of a previous run there are replaced):
+  OUTDIR/floatings/Floating_mk<MKBOUND>.csv  body history at t = 0 and every TimeOut
+                                              (and TimeOutExtra); MKBOUND as in the XML
+  OUTDIR/particles/PartBlocks_NNNN.vtp       boundary and block particles at every TimeOut
+  OUTDIR/particles/PartBlocks.pvd            the time series for ParaView
+  OUTDIR/Run.out                             the run log (configuration, progress, summary)
+  OUTDIR/Run.csv                             one-line run summary
+Command-line options override the case's XML parameters.
+
+options:
+  --tmax T                      end time (s), overrides TimeMax
+  --tout T                      output interval (s), overrides TimeOut
+  --nsteps N                    stop after N time steps
+  --threads N                   number of OpenMP threads (default: all cores)
+  --dem original|modified       contact model, overrides DemModel
+  --normals geometric|estimated boundary normals of the modified model, overrides DemNormals
+  --damping linear|hertz        modified model's damping from the restitution, overrides
+                                DemDamping (hertz: calibrated so impacts rebound with e)
+  --no-vtk                      write only the histories, the log and the summary
+  --help                        this text
+
+exit codes: 0 success, 2 bad input (message names file, line, element), 3 the run went
+unstable (the last good state is written), 1 other failure
+)";
+
+struct Options {
+    std::string casePrefix;
+    std::string outDir;
+    CommandLineOverrides overrides;
+};
+
+double parsePositive(const std::string& option, const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !(v > 0)) {
+        throw InputError({}, "option " + option, "invalid value '" + text + "'", "a number > 0");
+    }
+    return v;
+}
+
+long long parseCount(const std::string& option, const std::string& text) {
+    char* end = nullptr;
+    const long long v = std::strtoll(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || v < 1) {
+        throw InputError({}, "option " + option, "invalid value '" + text + "'",
+                         "a whole number >= 1");
+    }
+    return v;
+}
+
+Options parseArguments(int argc, char** argv, bool& helpOnly) {
+    Options o;
+    helpOnly = false;
+    std::vector<std::string> positional;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto next = [&]() -> std::string {
+            if (i + 1 >= argc)
+                throw InputError({}, "option " + a, "missing value", "a value after it");
+            return argv[++i];
+        };
+        if (a == "--help" || a == "-h") {
+            helpOnly = true;
+            return o;
+        } else if (a == "--tmax") {
+            o.overrides.timeMax = parsePositive(a, next());
+        } else if (a == "--tout") {
+            o.overrides.timeOut = parsePositive(a, next());
+        } else if (a == "--nsteps") {
+            o.overrides.maxSteps = parseCount(a, next());
+        } else if (a == "--threads") {
+            o.overrides.threads = static_cast<int>(parseCount(a, next()));
+        } else if (a == "--dem") {
+            const std::string v = next();
+            if (v == "original")
+                o.overrides.demModel = blocksph::dem::DemModel::Original;
+            else if (v == "modified")
+                o.overrides.demModel = blocksph::dem::DemModel::Modified;
+            else
+                throw InputError({}, "option --dem", "invalid value '" + v + "'",
+                                 "original or modified");
+        } else if (a == "--normals") {
+            const std::string v = next();
+            if (v == "geometric")
+                o.overrides.normals = blocksph::dem::NormalSource::Geometric;
+            else if (v == "estimated")
+                o.overrides.normals = blocksph::dem::NormalSource::Estimated;
+            else
+                throw InputError({}, "option --normals", "invalid value '" + v + "'",
+                                 "geometric or estimated");
+        } else if (a == "--damping") {
+            const std::string v = next();
+            if (v == "linear")
+                o.overrides.calibratedDamping = false;
+            else if (v == "hertz")
+                o.overrides.calibratedDamping = true;
+            else
+                throw InputError({}, "option --damping", "invalid value '" + v + "'",
+                                 "linear or hertz");
+        } else if (a == "--no-vtk") {
+            o.overrides.writeVtk = false;
+        } else if (!a.empty() && a[0] == '-') {
+            throw InputError({}, "option " + a, "unknown option",
+                             "one of those in blocksph --help");
+        } else {
+            positional.push_back(a);
+        }
+    }
+    if (positional.size() != 2) {
+        throw InputError({}, "command line",
+                         "expected the case and the output folder, got " +
+                             std::to_string(positional.size()) + " arguments",
+                         "blocksph OUT/NAME OUTDIR (see --help)");
+    }
+    o.casePrefix = positional[0];
+    o.outDir = positional[1];
+    return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        bool helpOnly = false;
+        const Options o = parseArguments(argc, argv, helpOnly);
+        if (helpOnly) {
+            std::fputs(kUsage, stdout);
+            return static_cast<int>(ExitCode::Success);
+        }
+        if (o.overrides.threads)
+            omp_set_num_threads(*o.overrides.threads);
+        const blocksph::solver::RunSummary s =
+            blocksph::solver::runCase(o.casePrefix, o.outDir, o.overrides, std::cout);
+        if (s.status == ExitCode::Unstable)
+            std::fprintf(stderr, "blocksph: the run went unstable: %s\n", s.message.c_str());
+        return static_cast<int>(s.status);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "blocksph: %s\n", e.what());
+        return static_cast<int>(ExitCode::BadInput);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "blocksph: error: %s\n", e.what());
+        return static_cast<int>(ExitCode::Failure);
+    }
 }

@@ -20,6 +20,11 @@ constexpr double kDampingExponent = 0.25;
 constexpr double kLocalStiffnessFactor = 1.5;
 constexpr double kCollisionMassExponent = 0.4;
 constexpr double kCollisionSpeedExponent = -0.2;
+/// Pairs closer than this gap (in dp) get the contact-stiffness step limit before they touch.
+constexpr double kNearContactGap = 0.1;
+/// The stiffness step limit uses at least this overlap (in dp): a body falling from rest onto a
+/// contact then moves about 0.013 sqrt(delta_eq/delta_ref) delta_eq per step (doc/theory.md).
+constexpr double kReferenceOverlap = 1e-3;
 
 int partnerKey(int bodyJ, int groupJ) {
     return bodyJ >= 0 ? -(bodyJ + 1) : groupJ;
@@ -212,22 +217,33 @@ void ModifiedMsdem::computeNormalForces(const ParticleView& particles,
             const double viscous =
                 damping * std::pow(record.overlap, kDampingExponent) * record.normalSpeed;
             record.normalMagnitude = record.weight * std::max(0.0, elastic - viscous);
-            // Resting contacts keep this limit: it does not vanish with v_n (notes §8.3.5).
-            const double localStiffness =
-                kLocalStiffnessFactor * law.stiffness * std::sqrt(record.overlap);
-            record.dtLimit = kStiffnessDtFactor * std::sqrt(reducedMass / localStiffness);
         }
-        if (record.normalSpeed < 0) {
-            // Approaching: m* shared over every sphere of the body near that partner (>= the
-            // contacts, so conservative for a flat face about to land).
-            const double speed = -record.normalSpeed;
+        if (record.overlap > -kNearContactGap * dp) {
+            // In contact or about to touch: the local Hertz stiffness 1.5 k sqrt(delta), taken
+            // at no less than a reference overlap, so that a block starting at zero overlap (or
+            // a resting contact, v_n -> 0: notes §8.3.5) still gets a finite step instead of
+            // falling a whole displacement-limited step into the contact.
+            const double sharedMass =
+                record.overlap > 0 ? mass / aggregate.contactSpheres : mass / aggregate.nearSpheres;
+            const double delta = std::max(record.overlap, kReferenceOverlap * dp);
+            const double localStiffness = kLocalStiffnessFactor * law.stiffness * std::sqrt(delta);
+            record.dtLimit = kStiffnessDtFactor * std::sqrt(sharedMass / localStiffness);
+        }
+        const double speed = std::abs(record.normalSpeed);
+        if (speed > 0 && (record.normalSpeed < 0 || record.overlap > 0)) {
+            // Approaching, or in an impact (compressing or rebounding): the Hertz collision
+            // time at this normal speed, with m* shared over every sphere of the body near that
+            // partner (>= the contacts, so conservative for a flat face about to land). The
+            // rebound needs it too: at small overlap the local-stiffness limit above is loose.
             const double approachMass = mass / aggregate.nearSpheres;
             const double collisionTime =
                 kHertzCollisionTimeCoefficient *
                 std::pow(approachMass / law.stiffness, kCollisionMassExponent) *
                 std::pow(speed, kCollisionSpeedExponent);
-            record.dtLimit = std::min({record.dtLimit, collisionTime / kStepsPerCollision,
-                                       kMaxClosingPerStep * dp / speed});
+            record.dtLimit = std::min(record.dtLimit, collisionTime / kStepsPerCollision);
+            if (record.normalSpeed < 0) {
+                record.dtLimit = std::min(record.dtLimit, kMaxClosingPerStep * dp / speed);
+            }
         }
     }
     for (const SurfaceRecord& record : records_) {  // serial: fixed summation order

@@ -13,8 +13,9 @@ namespace {
 
 constexpr int kColumnCount = 37;
 
-// Full double precision, so that tools can difference positions (creep tests need 1e-9 m).
-constexpr const char* kNumberFormat = "%.17g";
+// 15 significant digits: tools difference positions (creep tests need 1e-9 m on metres) and
+// every value prints as the decimal it is meant to be (0.05, not 0.050000000000000003).
+constexpr const char* kNumberFormat = "%.15g";
 
 }  // namespace
 

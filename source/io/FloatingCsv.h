@@ -13,12 +13,12 @@ namespace blocksph::io {
 
 /// One line of a floating history. Forces in N, torques in N m about the centre, world frame.
 struct FloatingRecord {
-    double time = 0;                      ///< s
-    Vec3 center = Vec3::Zero();           ///< m
-    Vec3 linearVelocity = Vec3::Zero();   ///< m/s
-    Vec3 angularVelocity = Vec3::Zero();  ///< rad/s
+    double time = 0;                        ///< s
+    Vec3 center = Vec3::Zero();             ///< m
+    Vec3 linearVelocity = Vec3::Zero();     ///< m/s
+    Vec3 angularVelocity = Vec3::Zero();    ///< rad/s
     double qw = 1, qx = 0, qy = 0, qz = 0;  ///< orientation quaternion (body -> world)
-    Vec3 rotationDeg = Vec3::Zero();      ///< accumulated rotation angle, degrees, unwrapped
+    Vec3 rotationDeg = Vec3::Zero();        ///< accumulated rotation angle, degrees, unwrapped
     Vec3 fluidForce = Vec3::Zero(), fluidTorque = Vec3::Zero();
     Vec3 normalForce = Vec3::Zero(), normalTorque = Vec3::Zero();
     Vec3 frictionForce = Vec3::Zero(), frictionTorque = Vec3::Zero();

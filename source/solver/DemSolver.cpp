@@ -1,0 +1,316 @@
+#include "solver/DemSolver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace blocksph::solver {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+/// A step that would end this close (relative to dt) before an output time is stretched to end
+/// on it, so no sliver step follows (the stretch is at most 1 % of the limited dt).
+constexpr double kStepStretchFraction = 0.01;
+
+std::string bodyLabel(const FloatingBody& b) {
+    return "floating mkbound " + std::to_string(b.mkbound);
+}
+
+/// I_w^-1 with zero rows and columns on the locked rotation axes (dem::BodyView): the inverse of
+/// the free block of I_w, the same constrained inverse RigidBody::accelerations uses.
+Mat3 constrainedInverseInertia(const Mat3& inertiaWorld, const Vec3& rotationMask) {
+    int freeIndex[3];
+    int freeCount = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        if (rotationMask[axis] != 0)
+            freeIndex[freeCount++] = axis;
+    }
+    Mat3 inverse = Mat3::Zero();
+    if (freeCount == 3) {
+        inverse = inertiaWorld.inverse();
+    } else if (freeCount == 2) {
+        const int a = freeIndex[0], b = freeIndex[1];
+        Eigen::Matrix2d block;
+        block << inertiaWorld(a, a), inertiaWorld(a, b), inertiaWorld(b, a), inertiaWorld(b, b);
+        const Eigen::Matrix2d inv = block.inverse();
+        inverse(a, a) = inv(0, 0);
+        inverse(a, b) = inv(0, 1);
+        inverse(b, a) = inv(1, 0);
+        inverse(b, b) = inv(1, 1);
+    } else if (freeCount == 1) {
+        const int k = freeIndex[0];
+        inverse(k, k) = 1.0 / inertiaWorld(k, k);
+    }
+    return inverse;
+}
+
+}  // namespace
+
+double displacementLimitedDt(double speed, double acceleration, double distance) {
+    if (!(speed > 0) && !(acceleration > 0))
+        return kInfinity;
+    // Positive root of a/2 dt^2 + s dt - d = 0 in the cancellation-free form 2d / (s + sqrt(..)).
+    return 2.0 * distance / (speed + std::sqrt(speed * speed + 2.0 * acceleration * distance));
+}
+
+DemSolver::DemSolver(Run& run, std::unique_ptr<dem::ContactModel> model)
+    : run_(run), model_(std::move(model)), gravity_(run.resolved.constants.gravity) {
+    // The original model's time-step rate vanishes for resting contacts (notes §8.3 quirk 5):
+    // DualSPHysics then integrates them with the SPH step, never above CFL h / c0 (notes §6.3
+    // dt_cv), and so do we. The modified model's limit holds for resting contacts.
+    const auto& constants = run_.resolved.constants;
+    if (run_.options.demModel.value == dem::DemModel::Original && constants.speedsound > 0)
+        acousticLimit_ = constants.cflnumber * constants.h / constants.speedsound;
+    const bool demContact = run_.options.rigidAlgorithm.value == RigidAlgorithm::Dem;
+    if (!model_ && demContact && !run_.bodies.empty()) {
+        throw std::logic_error("DemSolver: RigidAlgorithm 2 needs a contact model");
+    }
+    for (const FloatingBody& b : run_.bodies)
+        states_.push_back(b.initialState);
+    placeAll(states_);
+
+    // Initial evaluation: the forces written at t = 0 and the first step's limits. Its dtForce
+    // is provisional (the step is not known yet): DtFixed, DtIni, else DualSPHysics's DtIni
+    // default h/c0 (notes §6.3), else TimeOut.
+    const RunOptions& o = run_.options;
+    const auto& k = run_.resolved.constants;
+    const double provisionalDt = o.dtFixed.value > 0 ? o.dtFixed.value
+                                 : o.dtIni.value > 0 ? o.dtIni.value
+                                 : k.speedsound > 0  ? std::min(k.h / k.speedsound, o.timeOut.value)
+                                                     : o.timeOut.value;
+    evaluate(states_, 0.0, 0.5 * provisionalDt, contact_, forces_);
+    const auto acc0 = accelerations(states_, forces_);
+    if (o.dtIni.value > 0 && !(o.dtFixed.value > 0))
+        nextDt_ = o.dtIni.value;
+    else
+        nextDt_ = limitedDt(contact_.dtLimit, states_, acc0);
+}
+
+void DemSolver::placeAll(const std::vector<rigid::BodyState>& states) {
+    ParticleSet& p = run_.particles;
+    for (std::size_t i = 0; i < run_.bodies.size(); ++i) {
+        const FloatingBody& b = run_.bodies[i];
+        rigid::placeParticles(states[i], b.offsets, &p.pos[b.begin], &p.vel[b.begin]);
+    }
+}
+
+void DemSolver::evaluate(const std::vector<rigid::BodyState>& states, double time, double dtForce,
+                         dem::ContactResult& result, std::vector<BodyForces>& forces,
+                         const std::vector<rigid::BodyState>* advanced) {
+    const std::size_t nb = run_.bodies.size();
+    forces.assign(nb, BodyForces{});
+    std::vector<dem::BodyView> views(nb);
+    for (std::size_t i = 0; i < nb; ++i) {
+        const FloatingBody& b = run_.bodies[i];
+        const rigid::BodyState& s = states[i];
+        BodyForces& f = forces[i];
+        // External forces (<linearforce>/<angularforce>) at the time of the evaluated state.
+        f.externalForce = b.linearForce.at(time);
+        f.externalTorque = b.angularForce.at(time);
+        dem::BodyView& v = views[i];
+        v.mass = b.body.mass();
+        v.center = s.center;
+        v.linearVelocity = s.linearVelocity;
+        v.angularVelocity = s.angularVelocity;
+        v.inverseInertiaWorld = constrainedInverseInertia(b.body.inertiaWorld(s.orientation),
+                                                          b.body.constraints().rotationMask());
+        v.nonContactForce = b.body.mass() * gravity_ + f.externalForce + f.fluidForce;
+        if (advanced != nullptr) {
+            // The corrector evaluates at the predicted state but advances state n (notes §6.1):
+            // the static-friction slip damping acts on the slip of state n (BodyView).
+            v.advancesOtherState = true;
+            v.advancedLinearVelocity = (*advanced)[i].linearVelocity;
+            v.advancedAngularVelocity = (*advanced)[i].angularVelocity;
+        }
+        if (advanced != nullptr) {
+            // The corrector evaluates at the predicted state but advances state n (notes §6.1):
+            // the static-friction slip damping acts on the slip of state n (BodyView).
+            v.advancesOtherState = true;
+            v.advancedLinearVelocity = (*advanced)[i].linearVelocity;
+            v.advancedAngularVelocity = (*advanced)[i].angularVelocity;
+        }
+    }
+    const std::size_t n = run_.particles.size();
+    if (model_ && run_.options.rigidAlgorithm.value == RigidAlgorithm::Dem) {
+        model_->compute(particleView(run_), views, dtForce, result);
+        if (result.normalForce.size() != nb || result.normalTorque.size() != nb ||
+            result.frictionForce.size() != nb || result.frictionTorque.size() != nb ||
+            result.contacts.size() != nb || result.staticContacts.size() != nb ||
+            result.particleForce.size() != n || result.particleState.size() != n) {
+            throw std::logic_error("contact model returned arrays of the wrong size");
+        }
+    } else {
+        // Collision-free: no contact forces, no contact time-step limit.
+        result.normalForce.assign(nb, Vec3::Zero());
+        result.normalTorque.assign(nb, Vec3::Zero());
+        result.frictionForce.assign(nb, Vec3::Zero());
+        result.frictionTorque.assign(nb, Vec3::Zero());
+        result.contacts.assign(nb, 0);
+        result.staticContacts.assign(nb, 0);
+        result.particleForce.assign(n, Vec3f::Zero());
+        result.particleState.assign(n, dem::ContactState::None);
+        result.dtLimit = kInfinity;
+        result.maxOverlapRatio = 0;
+    }
+    for (std::size_t i = 0; i < nb; ++i) {
+        forces[i].normalForce = result.normalForce[i];
+        forces[i].normalTorque = result.normalTorque[i];
+        forces[i].frictionForce = result.frictionForce[i];
+        forces[i].frictionTorque = result.frictionTorque[i];
+        forces[i].contacts = result.contacts[i];
+        forces[i].staticContacts = result.staticContacts[i];
+    }
+}
+
+std::vector<rigid::BodyAccelerations> DemSolver::accelerations(
+    const std::vector<rigid::BodyState>& states, const std::vector<BodyForces>& forces) const {
+    std::vector<rigid::BodyAccelerations> acc(states.size());
+    for (std::size_t i = 0; i < states.size(); ++i) {
+        const BodyForces& f = forces[i];
+        const Vec3 force = f.normalForce + f.frictionForce + f.externalForce + f.fluidForce;
+        const Vec3 torque = f.normalTorque + f.frictionTorque + f.externalTorque + f.fluidTorque;
+        acc[i] = run_.bodies[i].body.accelerations(states[i], force, torque, gravity_);
+    }
+    return acc;
+}
+
+double DemSolver::limitedDt(double contactLimit, const std::vector<rigid::BodyState>& states,
+                            const std::vector<rigid::BodyAccelerations>& acc) {
+    const RunOptions& o = run_.options;
+    if (o.dtFixed.value > 0)
+        return o.dtFixed.value;
+    // No particle of a body moves more than kMaxDisplacementPerStep dp: its speed is at most
+    // |V| + |w| r and its acceleration at most |A| + |alpha| r + |w|^2 r (r: body radius).
+    const double distance = kMaxDisplacementPerStep * run_.resolved.constants.dp;
+    double motionLimit = kInfinity;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+        const double r = run_.bodies[i].radius;
+        const double w = states[i].angularVelocity.norm();
+        const double speed = states[i].linearVelocity.norm() + w * r;
+        const double accel = acc[i].linear.norm() + acc[i].angular.norm() * r + w * w * r;
+        motionLimit = std::min(motionLimit, displacementLimitedDt(speed, accel, distance));
+    }
+    double dt = std::min({contactLimit, motionLimit, o.timeOut.value, acousticLimit_});
+    if (std::isnan(dt)) {
+        std::ostringstream m;
+        m << "step " << steps_ << ", t = " << time_ << " s: the time step is NaN";
+        throw InstabilityError(m.str());
+    }
+    if (dt < o.dtMin.value) {
+        dt = o.dtMin.value;
+        ++dtAdjusted_;
+    }
+    return dt;
+}
+
+void DemSolver::checkState(const std::vector<rigid::BodyState>& states, double time) const {
+    const auto& r = run_.resolved;
+    const bool is2D = r.constants.is2D;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+        const rigid::BodyState& s = states[i];
+        const FloatingBody& b = run_.bodies[i];
+        const char* bad = !s.center.allFinite()                 ? "centre"
+                          : !s.linearVelocity.allFinite()       ? "linear velocity"
+                          : !s.orientation.coeffs().allFinite() ? "orientation"
+                          : !s.angularVelocity.allFinite()      ? "angular velocity"
+                                                                : nullptr;
+        std::ostringstream m;
+        m << "step " << steps_ + 1 << ", t = " << time << " s: " << bodyLabel(b) << ": ";
+        if (bad != nullptr) {
+            m << bad << " is not finite (NaN or Inf)";
+            throw InstabilityError(m.str());
+        }
+        for (int axis = 0; axis < 3; ++axis) {
+            if (is2D && axis == 1)
+                continue;  // 2D: the body stays in its plane
+            if (s.center[axis] < r.domainMin[axis] - b.radius ||
+                s.center[axis] > r.domainMax[axis] + b.radius) {
+                m << "left the simulation domain (centre " << s.center.transpose() << " m, domain "
+                  << r.domainMin.transpose() << " to " << r.domainMax.transpose() << " m)";
+                throw InstabilityError(m.str());
+            }
+        }
+    }
+}
+
+void DemSolver::checkOverlap(const dem::ContactResult& r, double time, const char* stage) const {
+    if (r.maxOverlapRatio > kMaxOverlapRatio) {
+        std::ostringstream m;
+        m << "step " << steps_ + 1 << ", t = " << time << " s (" << stage << "): contact overlap "
+          << r.maxOverlapRatio << " dp > " << kMaxOverlapRatio
+          << " dp: block passed through a wall (time step too large or contact too soft)";
+        throw InstabilityError(m.str());
+    }
+}
+
+void DemSolver::step(double stopTime) {
+    const RunOptions& o = run_.options;
+    const bool paused = time_ < o.ftPause.value;
+    if (paused)
+        stopTime = std::min(stopTime, o.ftPause.value);  // the step that ends the pause ends on it
+    double dt = nextDt_;
+    if (!(dt > 0) || !std::isfinite(dt)) {
+        std::ostringstream m;
+        m << "step " << steps_ + 1 << ", t = " << time_ << " s: invalid time step " << dt << " s";
+        throw InstabilityError(m.str());
+    }
+    bool endsOnStop = false;
+    if (time_ + (1.0 + kStepStretchFraction) * dt >= stopTime) {
+        dt = stopTime - time_;
+        endsOnStop = true;
+    }
+    const std::size_t nb = run_.bodies.size();
+
+    // Predictor: forces at state n over dt/2.
+    std::vector<BodyForces> forcesN;
+    evaluate(states_, time_, 0.5 * dt, scratch_, forcesN);
+    checkOverlap(scratch_, time_, "predictor");
+    if (paused) {
+        // FtPause: bodies frozen (notes §7.3); forces are still evaluated for the outputs.
+        std::swap(contact_, scratch_);
+        forces_ = forcesN;
+        time_ = endsOnStop ? stopTime : time_ + dt;
+        ++steps_;
+        lastDt_ = dt;
+        const std::vector<rigid::BodyAccelerations> none(nb);
+        nextDt_ = limitedDt(contact_.dtLimit, states_, none);
+        return;
+    }
+    const auto accN = accelerations(states_, forcesN);
+    std::vector<rigid::BodyState> predicted(nb), corrected(nb);
+    for (std::size_t i = 0; i < nb; ++i) {
+        predicted[i] =
+            rigid::predictState(states_[i], accN[i], dt, run_.bodies[i].body.constraints());
+    }
+    checkState(predicted, time_ + 0.5 * dt);
+
+    // Corrector: forces at the predicted state over dt, update from state n.
+    dem::ContactResult resultC;
+    std::vector<BodyForces> forcesC;
+    std::vector<rigid::BodyAccelerations> accP;
+    try {
+        placeAll(predicted);
+        evaluate(predicted, time_ + 0.5 * dt, dt, resultC, forcesC, &states_);
+        checkOverlap(resultC, time_ + 0.5 * dt, "corrector");
+        accP = accelerations(predicted, forcesC);
+        for (std::size_t i = 0; i < nb; ++i) {
+            corrected[i] =
+                rigid::correctState(states_[i], accP[i], dt, run_.bodies[i].body.constraints());
+        }
+        checkState(corrected, time_ + dt);
+    } catch (...) {
+        placeAll(states_);  // the particles go back to the last good state
+        throw;
+    }
+    states_ = std::move(corrected);
+    placeAll(states_);
+    forces_ = std::move(forcesC);
+    const double contactLimit = std::min(scratch_.dtLimit, resultC.dtLimit);
+    contact_ = std::move(resultC);
+    time_ = endsOnStop ? stopTime : time_ + dt;
+    ++steps_;
+    lastDt_ = dt;
+    nextDt_ = limitedDt(contactLimit, states_, accP);
+}
+
+}  // namespace blocksph::solver

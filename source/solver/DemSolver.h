@@ -1,0 +1,108 @@
+#pragma once
+// The time loop of a DEM-only run (no fluid): the symplectic predictor-corrector of reference
+// notes §6.1 applied to the floating bodies, with contact forces from a dem::ContactModel.
+//
+// One step from state n with dt:
+//   predictor  contact forces at state n with dtForce = dt/2, accelerations (RigidBody::
+//              accelerations), rigid::predictState, place the particles on the predicted state;
+//   corrector  contact forces at the predicted state with dtForce = dt, rigid::correctState from
+//              state n, place the particles; t += dt.
+// dt_next = min(dt_p, dt_c) of the two evaluations' ContactResult::dtLimit, the motion limit
+// (no particle moves more than kMaxDisplacementPerStep dp in a step), TimeOut and, with the
+// original model only, DualSPHysics's acoustic step CFL h / c0 (notes §6.3, §8.3); DtFixed
+// overrides; below DtMin it is raised to DtMin and counted (notes §6.3).
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dem/ContactModel.h"
+#include "rigid/RigidBody.h"
+#include "solver/Setup.h"
+
+namespace blocksph::solver {
+
+/// The largest distance, in dp, that any particle may travel in one step.
+inline constexpr double kMaxDisplacementPerStep = 0.1;
+/// A contact overlap above this fraction of dp means a block passed through a wall.
+inline constexpr double kMaxOverlapRatio = 0.5;
+
+/// The run went unstable (exit code 3). The solver's state is still the last good one.
+class InstabilityError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Forces on one body at one evaluation (world frame, torques about the centre).
+struct BodyForces {
+    Vec3 normalForce = Vec3::Zero(), normalTorque = Vec3::Zero();
+    Vec3 frictionForce = Vec3::Zero(), frictionTorque = Vec3::Zero();
+    Vec3 fluidForce = Vec3::Zero(), fluidTorque = Vec3::Zero();  ///< zero on the DEM path
+    Vec3 externalForce = Vec3::Zero(), externalTorque = Vec3::Zero();
+    int contacts = 0;
+    int staticContacts = 0;
+};
+
+/// Largest step for which s dt + a dt^2 / 2 <= distance (s: speed, a: acceleration bound);
+/// infinity when both are zero.
+double displacementLimitedDt(double speed, double acceleration, double distance);
+
+class DemSolver {
+  public:
+    /// model may be null only for RigidAlgorithm 0 (bodies ignore boundaries and each other).
+    /// run must outlive the solver; its particles are moved with the bodies.
+    DemSolver(Run& run, std::unique_ptr<dem::ContactModel> model);
+
+    /// Advances one step, shortened so that it does not go past stopTime (an output time); a
+    /// step that would end within 1 % of a step before stopTime ends on it. t >= FtPause
+    /// required for the bodies to move (they are frozen before, notes §7.3). Throws
+    /// InstabilityError (state unchanged) on NaN/Inf, a body leaving the domain or an overlap
+    /// above kMaxOverlapRatio dp.
+    void step(double stopTime);
+
+    double time() const { return time_; }
+    std::int64_t steps() const { return steps_; }
+    double lastDt() const { return lastDt_; }
+    double nextDt() const { return nextDt_; }
+    /// Steps whose dt was raised to DtMin ("N DTs adjusted to DtMin").
+    std::int64_t dtAdjustedToMin() const { return dtAdjusted_; }
+    const std::vector<rigid::BodyState>& states() const { return states_; }
+    /// Forces of the last corrector evaluation (at t = 0: of the initial evaluation).
+    const std::vector<BodyForces>& forces() const { return forces_; }
+    /// Per-particle contact force and state of the same evaluation.
+    const dem::ContactResult& contact() const { return contact_; }
+    const Run& run() const { return run_; }
+
+  private:
+    /// Contact (and external) forces at states. advanced: the states these forces will advance
+    /// when they are not the evaluated ones (the corrector advances state n), else null.
+    void evaluate(const std::vector<rigid::BodyState>& states, double time, double dtForce,
+                  dem::ContactResult& result, std::vector<BodyForces>& forces,
+                  const std::vector<rigid::BodyState>* advanced = nullptr);
+    std::vector<rigid::BodyAccelerations> accelerations(
+        const std::vector<rigid::BodyState>& states, const std::vector<BodyForces>& forces) const;
+    void placeAll(const std::vector<rigid::BodyState>& states);
+    double limitedDt(double contactLimit, const std::vector<rigid::BodyState>& states,
+                     const std::vector<rigid::BodyAccelerations>& acc);
+    void checkState(const std::vector<rigid::BodyState>& states, double time) const;
+    void checkOverlap(const dem::ContactResult& r, double time, const char* stage) const;
+
+    Run& run_;
+    std::unique_ptr<dem::ContactModel> model_;
+    std::vector<rigid::BodyState> states_;
+    std::vector<BodyForces> forces_;
+    dem::ContactResult contact_;
+    dem::ContactResult scratch_;  ///< the predictor evaluation, reused between steps
+    Vec3 gravity_ = Vec3::Zero();
+    /// CFL h / c0 with the original model (see the constructor), else infinity.
+    double acousticLimit_ = std::numeric_limits<double>::infinity();
+    double time_ = 0;
+    double lastDt_ = 0;
+    double nextDt_ = 0;
+    std::int64_t steps_ = 0;
+    std::int64_t dtAdjusted_ = 0;
+};
+
+}  // namespace blocksph::solver

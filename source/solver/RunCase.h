@@ -1,0 +1,44 @@
+#pragma once
+// A whole blocksph run of a DEM-only case: setup, the time loop with its output schedule, and
+// every output file (OUT/floatings/*.csv, OUT/particles/PartBlocks_*.vtp + .pvd, OUT/Run.out,
+// OUT/Run.csv). The app parses the command line and maps the result to an exit code.
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <string>
+
+#include "common/InputError.h"
+#include "dem/ContactModel.h"
+#include "solver/RunOptions.h"
+#include "solver/Setup.h"
+
+namespace blocksph::solver {
+
+/// Makes the contact model of a run (the app uses dem::makeContactModel; tests may inject).
+using ContactModelFactory = std::function<std::unique_ptr<dem::ContactModel>(const Run&)>;
+
+/// dem::makeContactModel for the run's setup and initial particles.
+std::unique_ptr<dem::ContactModel> makeDefaultContactModel(const Run& run);
+
+struct RunSummary {
+    ExitCode status = ExitCode::Success;
+    std::string message;  ///< why the run stopped early (instability), else empty
+    std::int64_t steps = 0;
+    double physicalTime = 0;  ///< s
+    double wallTime = 0;      ///< s
+    std::int64_t dtAdjustedToMin = 0;
+};
+
+/// Runs OUT/NAME into outDir (created; previous result files there are replaced). Throws
+/// InputError for a bad case before any output is written; returns status Unstable (with the
+/// last good state written) when an instability guard stops the run. terminal receives the live
+/// progress and everything that Run.out gets.
+RunSummary runCase(const std::string& casePrefix, const std::string& outDir,
+                   const CommandLineOverrides& overrides, std::ostream& terminal,
+                   const ContactModelFactory& factory = makeDefaultContactModel);
+
+/// The same for an already built run (tests).
+RunSummary runCase(Run run, const std::string& outDir, std::ostream& terminal,
+                   const ContactModelFactory& factory = makeDefaultContactModel);
+
+}  // namespace blocksph::solver

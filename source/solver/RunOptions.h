@@ -1,0 +1,61 @@
+#pragma once
+// The options of one blocksph run, each with where its value came from (default, case XML or
+// command line), so the run log can print the active configuration like DualSPHysics does
+// (reference notes §11.4, §12: command-line options override XML parameters).
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "dem/ContactModel.h"
+
+namespace blocksph::solver {
+
+enum class OptionSource { Default = 0, Xml = 1, CommandLine = 2 };
+const char* toString(OptionSource s);
+
+template <typename T>
+struct Option {
+    T value{};
+    OptionSource source = OptionSource::Default;
+
+    void set(const T& v, OptionSource s) {
+        value = v;
+        source = s;
+    }
+};
+
+/// How floating bodies meet boundaries (XML parameter RigidAlgorithm, notes §7.3).
+enum class RigidAlgorithm { CollisionFree = 0, Sph = 1, Dem = 2 };
+const char* toString(RigidAlgorithm a);
+
+/// What the command line may override (blocksph --help). Empty = keep the XML / default value.
+struct CommandLineOverrides {
+    std::optional<double> timeMax;
+    std::optional<double> timeOut;
+    std::optional<std::int64_t> maxSteps;
+    std::optional<dem::DemModel> demModel;
+    std::optional<dem::NormalSource> normals;
+    std::optional<bool> calibratedDamping;  ///< --damping linear|hertz
+    std::optional<int> threads;
+    bool writeVtk = true;
+};
+
+struct RunOptions {
+    Option<RigidAlgorithm> rigidAlgorithm{RigidAlgorithm::Sph};
+    Option<dem::DemModel> demModel{dem::DemModel::Modified};
+    Option<dem::NormalSource> normals{dem::NormalSource::Geometric};
+    Option<bool> calibratedDamping{false};  ///< DemDamping: false linear, true hertz
+    Option<double> staticSpeedThreshold;    ///< m/s, default c0/10000
+    Option<double> timeMax;                 ///< s
+    Option<double> timeOut;                 ///< s
+    Option<double> timeOutExtra{-1};        ///< s, -1 = off
+    Option<double> ftPause{0};              ///< s, bodies frozen before
+    Option<double> dtIni{0};                ///< s, 0 = the smaller of the limits at t = 0
+    Option<double> dtMin{0};                ///< s, default CoefDtMin h / c0
+    Option<double> dtFixed{0};              ///< s, 0 = variable dt
+    Option<std::int64_t> maxSteps{-1};      ///< --nsteps, -1 = no limit
+    Option<int> threads{0};                 ///< 0 = all cores
+    Option<bool> writeVtk{true};
+};
+
+}  // namespace blocksph::solver
