@@ -4,6 +4,8 @@
 # Usage: tools/dem_cases.sh [CASE ...]   (default: BallBowl2D BoxTopple2D BoxWall2D)
 # Needs build/bin/gencase and build/bin/blocksph (tools/build.sh).
 set -euo pipefail
+# Extra blocksph options for every run, e.g. BLOCKSPH_RUN_OPTIONS="--damping hertz".
+read -r -a BLOCKSPH_RUN_OPTIONS <<<"${BLOCKSPH_RUN_OPTIONS:-}"
 root=$(cd "$(dirname "$0")/.." && pwd)
 out="$root/out/dem"
 cases=("$@")
@@ -16,7 +18,16 @@ for c in "${cases[@]}"; do
     "$root/build/bin/gencase" "$root/xml_cases/$c/${c}_Def.xml" "$out/$c/gencase/$c" --no-vtk >/dev/null
     for model in original modified; do
         echo "== $c ($model)"
-        "$root/build/bin/blocksph" "$out/$c/gencase/$c" "$out/$c/$model" --dem "$model" --no-vtk >/dev/null
+        # Exit code 3 (the run went unstable) is a result too: the histories up to the last good
+        # state are compared, and the comparison reports how much of the interval they cover.
+        rc=0
+        "$root/build/bin/blocksph" "$out/$c/gencase/$c" "$out/$c/$model" --dem "$model" --no-vtk \
+            "${BLOCKSPH_RUN_OPTIONS[@]}" >"$out/$c/$model.log" 2>&1 || rc=$?
+        if [ "$rc" -eq 3 ]; then
+            echo "   unstable: $(grep -m1 'unstable' "$out/$c/$model.log")"
+        elif [ "$rc" -ne 0 ]; then
+            cat "$out/$c/$model.log" >&2; exit "$rc"
+        fi
     done
     /usr/bin/python3 "$root/tools/compare_dem.py" "$c" --runs "original=$out/$c/original" \
         "modified=$out/$c/modified" --png "$out/$c.png" --json "$out/$c.json"

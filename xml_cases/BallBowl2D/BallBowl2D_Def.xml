@@ -4,8 +4,9 @@
      -0.56066). No fluid: the DEM path alone. The bowl is a solid ring three layers thick whose
      inner layer of disc centres lies between R and R + dp (a circle does not fit the square
      lattice), so the discs' inner surface (the virtual surface of the modified MSDEM, dp/2 in
-     front of the centres) is the bowl radius R on average. The ball's outer disc centres lie at
-     r - dp/2, so its outer surface is r. -->
+     front of the centres) is the bowl radius R on average. The ball is drawn with radius r - dp/2:
+     gencase's surface layer straddles a drawn surface (|s| < dp/2) and the discs reach dp/2 beyond
+     it, so the ball's contact surface is r (doc/gencase.md "Surface offsets"). -->
 <case>
     <casedef>
         <constantsdef>
@@ -45,7 +46,7 @@
                         <size x="5" y="2" z="1" />
                     </drawbox>
                     <setmkbound mk="1" comment="ball" />
-                    <drawcylinder radius="0.09" comment="discs within r - dp/2 = 0.095 of the centre">
+                    <drawcylinder radius="0.095" comment="r - dp/2: the discs' envelope is r">
                         <point x="-1.41421" y="-1" z="-0.56066" />
                         <point x="-1.41421" y="1" z="-0.56066" />
                     </drawcylinder>

@@ -66,7 +66,7 @@
         </floatings>
         <properties>
             <property name="rough_block" comment="stiff but not concrete, to keep the DEM dt reasonable">
-                <Young_Modulus value="1e8" units_comment="Pa" />
+                <Young_Modulus value="1e10" units_comment="Pa" />
                 <PoissonRatio value="0.3" />
                 <Restitution_Coefficient value="0.5" />
                 <Kfric value="0.6" />
