@@ -43,3 +43,8 @@ if(BLOCKSPH_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
 endif()
+
+# SPH force-evaluation benchmark (prints a table; not a test).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/sph/CMakeLists.txt)
+    add_subdirectory(benchmarks/sph)
+endif()

@@ -18,6 +18,9 @@ blocksph_component(io DEPENDS blocksph_common blocksph_casedef tinyxml2::tinyxml
 blocksph_component(rigid DEPENDS blocksph_common)
 blocksph_component(gencase DEPENDS blocksph_common blocksph_casedef blocksph_io blocksph_rigid)
 blocksph_component(dem DEPENDS blocksph_common)
+blocksph_component(sph DEPENDS blocksph_common)
+# sqrt without errno: otherwise every sqrtf carries a branch and the SPH pair loops cannot vectorise.
+target_compile_options(blocksph_sph PRIVATE -fno-math-errno)
 blocksph_component(solver DEPENDS blocksph_common blocksph_casedef blocksph_io blocksph_rigid
                    blocksph_dem)
 

@@ -1,0 +1,98 @@
+#pragma once
+// The WCSPH force evaluation (paper eqs. 1-3; notes §2-§4, §6.3): one pass over the particle
+// pairs of a cell-sorted FluidState gives the fluid accelerations (momentum: pressure, viscosity,
+// SPS), the density rates (continuity + density diffusion), the boundary particles' DBC density
+// rates, optionally the force the fluid exerts on every boundary particle, and the maxima the
+// variable time step needs.
+//
+// Formulation: gather (every particle sums over its own neighbours, one thread per particle), so
+// there are no races and the result does not depend on the thread count. The option combination
+// is dispatched once per call to a template on <dimension, kernel, viscosity>; density diffusion
+// and the pressure form enter the pair loop as precomputed coefficients, never as branches.
+#include <cstddef>
+#include <vector>
+
+#include "sph/CellList.h"
+#include "sph/Eos.h"
+#include "sph/FluidState.h"
+#include "sph/Kernel.h"
+
+namespace blocksph::sph {
+
+/// DualSPHysics's `ViscoTreatment` codes (notes §3.1, §3.2).
+enum class ViscosityKind { Artificial = 1, LaminarSps = 2, Laminar = 3 };
+/// DualSPHysics's `DensityDT` codes (notes §2.2, §2.3).
+enum class DensityDiffusion { None = 0, Molteni = 1, Fourtakas = 2, FourtakasFull = 3 };
+/// Pressure term of the momentum equation: DualSPHysics's (P_a + P_b)/(rho_a rho_b) (notes §3)
+/// or the paper's symmetric P_a/rho_a^2 + P_b/rho_b^2 (eq. 2).
+enum class PressureForm { DualSPHysics, Symmetric };
+/// How boundary particles get their density: DBC (continuity over fluid neighbours, notes §5.1)
+/// or the Shepard average of neighbouring fluid (notes §5.3, sph/BoundaryDensity.h). Decides the
+/// density-diffusion switch-off rule for boundary neighbours (notes §2.2).
+enum class BoundaryDensity { Dbc, ShepardAverage };
+
+const char* toString(ViscosityKind v);
+const char* toString(DensityDiffusion d);
+const char* toString(PressureForm p);
+const char* toString(BoundaryDensity b);
+
+struct ForceParams {
+    int dim = 3;  ///< 2: x-z plane, y never read
+    KernelKind kernel = KernelKind::Wendland;
+    double h = 0;   ///< m, smoothing length
+    double dp = 0;  ///< m, initial spacing (SPS filter width, notes §3.2)
+    TaitEos eos;    ///< rho0, gamma, B; c0 = eos.soundSpeed()
+    ViscosityKind viscosity = ViscosityKind::Artificial;
+    double viscoValue = 0.01;     ///< alpha (artificial) or nu0 [m^2/s] (laminar)
+    double viscoBoundFactor = 1;  ///< multiplies alpha for boundary neighbours (notes §3.1)
+    DensityDiffusion densityDiffusion = DensityDiffusion::Fourtakas;
+    double ddtValue = 0.1;    ///< delta
+    double gravityZ = -9.81;  ///< m/s^2; only Fourtakas's hydrostatic part uses it
+    PressureForm pressureForm = PressureForm::DualSPHysics;
+    BoundaryDensity boundaryDensity = BoundaryDensity::Dbc;
+    bool boundaryForce = false;  ///< fill ForceOutput::boundaryForce* (off: costs nothing)
+
+    /// eta^2 = (0.1 h)^2, the regularisation of 1/r^2 (notes, "Notation").
+    double eta2() const { return kEtaOverH * kEtaOverH * h * h; }
+    static constexpr double kEtaOverH = 0.1;
+};
+
+/// The maxima of notes §6.3, from the same pass.
+struct TimeStepMaxima {
+    float aceMax = 0;     ///< m/s^2, max |ace| over fluid (interaction only, no gravity)
+    float viscDtMax = 0;  ///< 1/s, max over all pairs of v_ab.r_ab/(r^2+eta^2) (signed, from 0)
+    float velMax = 0;     ///< m/s, max |v| over fluid and floating particles
+};
+
+/// dt = CFL min(sqrt(h/|a|max), h/(max(c0, 10 Vmax) + h nu_max)) (notes §6.3).
+double variableTimeStep(const TimeStepMaxima& m, double h, double c0, double cfl);
+
+struct ForceOutput {
+    // All arrays have one entry per particle of the state, in its (sorted) order.
+    std::vector<float> aceX, aceY, aceZ;  ///< m/s^2, interaction acceleration (fluid; 0 boundary)
+    std::vector<float> arhop;  ///< kg/m^3/s, drho/dt (boundary: DBC rate; 0 with ShepardAverage)
+    std::vector<float> press;  ///< Pa, EOS pressure used in this evaluation
+    /// New SPS stresses tau/rho^2 (notes §3.2), for the NEXT evaluation (copy into the state);
+    /// filled only with ViscosityKind::LaminarSps; zero on boundary particles.
+    SymTensorArrays spsTauOverRho2;
+    /// N (2D: N/m), the force of the fluid on each boundary particle (the negative of the pair
+    /// forces on the fluid, Newton's third law, notes §7.2); only when params.boundaryForce.
+    std::vector<float> boundaryForceX, boundaryForceY, boundaryForceZ;
+    TimeStepMaxima maxima;
+
+    /// Per-particle pair factors, reused between evaluations (not results).
+    struct Scratch {
+        std::vector<float> volume;     ///< m/rho
+        std::vector<float> pressTerm;  ///< P/rho (DualSPHysics form) or P/rho^2 (symmetric)
+        std::vector<float> rhoFactor;  ///< 1/rho (DualSPHysics form) or 1 (symmetric)
+        std::vector<float> tensile;    ///< R of Monaghan's tensile correction (cubic only)
+    } scratch;
+};
+
+/// Evaluates the interactions. `cells` must be the CellList that sorted `state` (same positions).
+/// Throws std::invalid_argument on inconsistent parameters (h <= 0, dim not 2/3, SPS without
+/// state.spsTauOverRho2 sized, ...).
+void computeForces(const FluidState& state, const CellList& cells, const ForceParams& params,
+                   ForceOutput& out);
+
+}  // namespace blocksph::sph

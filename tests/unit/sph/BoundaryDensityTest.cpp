@@ -1,0 +1,88 @@
+// Boundary density: the Shepard average of the modified DBC (notes §5.3) and the DBC update.
+#include "sph/BoundaryDensity.h"
+
+#include <gtest/gtest.h>
+
+#include "SphFixtures.h"
+
+namespace blocksph::sph {
+namespace {
+
+using test::latticeState;
+using test::Point;
+using test::zeroVelocity;
+
+// A fluid lattice over 3 boundary layers (z < 0); boundary particles away from the side edges.
+void shepardOn(double slope, int dim, KernelKind kernel) {
+    const double dp = 0.01, h = std::sqrt(double(dim)) * dp, rho0 = 1000;
+    const int n = dim == 2 ? 24 : 12;
+    FluidState s = latticeState(
+        dim, n, n, 10, dp, [&](const Point& x) { return 1010.0 + slope * x.z; }, zeroVelocity, 3);
+    CellList cells;
+    cells.sortAndBin(s, dim, h);
+    shepardBoundaryDensity(s, cells, kernel, h, rho0);
+    int checked = 0;
+    for (std::size_t i = 0; i < s.nBound; ++i) {
+        const double margin = 2 * h + dp;
+        const bool awayFromSides =
+            s.posX[i] > margin && s.posX[i] < n * dp - margin &&
+            (dim == 2 || (s.posY[i] > margin && s.posY[i] < n * dp - margin));
+        if (!awayFromSides) {
+            continue;
+        }
+        const double distanceToFluid = 0.5 * dp - s.posZ[i];  // to the lowest fluid layer
+        if (distanceToFluid > 2 * h) {
+            EXPECT_EQ(s.rhop[i], float(rho0)) << "no fluid within 2h";
+            continue;
+        }
+        ++checked;
+        if (slope == 0) {
+            EXPECT_NEAR(s.rhop[i], 1010.0, 1e-3);  // uniform field: exactly its value
+        } else {
+            // Linear field rho = 1010 + s z: the one-sided Shepard average is the field at the
+            // kernel-weighted centre of the fluid neighbours, between the wall (z = 0) and 2h into
+            // the fluid: within |s| 2h of the wall value, and above it for s > 0.
+            EXPECT_GT(s.rhop[i], 1010.0);
+            EXPECT_LT(s.rhop[i], 1010.0 + slope * 2 * h);
+        }
+    }
+    EXPECT_GT(checked, 0);
+}
+
+TEST(ShepardBoundaryDensity, UniformFluidGivesItsDensity) {
+    for (int dim : {2, 3}) {
+        shepardOn(0.0, dim, KernelKind::Wendland);
+        shepardOn(0.0, dim, KernelKind::CubicSpline);
+    }
+}
+
+TEST(ShepardBoundaryDensity, LinearFieldGivesItsValueNearTheWall) {
+    for (int dim : {2, 3}) {
+        shepardOn(500.0, dim, KernelKind::Wendland);  // 5 kg/m^3 per dp
+    }
+}
+
+TEST(ShepardBoundaryDensity, ClampedAtRho0) {
+    const double dp = 0.01, h = std::sqrt(2.0) * dp;
+    FluidState s = latticeState(
+        2, 20, 1, 6, dp, [](const Point&) { return 990.0; }, zeroVelocity, 2);
+    CellList cells;
+    cells.sortAndBin(s, 2, h);
+    shepardBoundaryDensity(s, cells, KernelKind::Wendland, h, 1000.0);
+    for (std::size_t i = 0; i < s.nBound; ++i) {
+        EXPECT_EQ(s.rhop[i], 1000.0f);
+    }
+}
+
+TEST(DbcDensityUpdate, IntegratesAndClamps) {
+    const float start[3] = {1000.0f, 1001.0f, 1000.5f};
+    const float rate[3] = {50.0f, -100.0f, -100.0f};
+    float out[3];
+    dbcDensityUpdate(start, rate, 0.01, 1000.0, 3, out);
+    EXPECT_FLOAT_EQ(out[0], 1000.5f);
+    EXPECT_FLOAT_EQ(out[1], 1000.0f);
+    EXPECT_FLOAT_EQ(out[2], 1000.0f);  // 999.5 clamped
+}
+
+}  // namespace
+}  // namespace blocksph::sph
