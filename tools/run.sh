@@ -2,8 +2,10 @@
 # The main job: installs what is missing, builds, runs the default case end to end and says where
 # the results are. Usage: tools/run.sh [CASE]   (CASE = a folder of xml_cases/, default BallBowl2D)
 #
-# Today "end to end" is gencase (particles, normals, body properties, VTK) and a plot of the
-# particles with their surface normals; the blocksph solver joins when it lands (issues 3-5).
+# End to end: gencase (particles, normals, body properties, VTK), a plot of the particles with
+# their surface normals, and for DEM cases blocksph with both contact models (original and
+# modified MSDEM) plus the comparison with theory (tools/compare_dem.py). Fluid cases stop after
+# gencase until the fluid solver lands (issue 4).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 case_name="${1:-BallBowl2D}"
@@ -22,6 +24,25 @@ echo "== gencase $case_name"
 echo "== plot"
 /usr/bin/python3 "$root/tools/plot_particles.py" "$out/$case_name.bsp" "$out/${case_name}_particles.png"
 
+ran_solver=no
+if grep -q 'fluid ' "$out/gencase.log" && ! grep -q 'fluid 0)' "$out/gencase.log"; then
+    echo "== $case_name has fluid: the fluid solver is not built yet (issue 4); stopping after gencase"
+else
+    for model in original modified; do
+        echo "== blocksph $case_name --dem $model"
+        rc=0
+        "$bin/blocksph" "$out/$case_name" "$out/$model" --dem "$model" >"$out/$model.log" 2>&1 || rc=$?
+        tail -n 3 "$out/$model.log"
+        # Exit 3 = the run went unstable: its histories up to the last good state are compared.
+        [ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || { cat "$out/$model.log" >&2; exit "$rc"; }
+    done
+    if /usr/bin/python3 "$root/tools/compare_dem.py" "$case_name" --runs "original=$out/original" \
+        "modified=$out/modified" --png "$out/${case_name}_comparison.png" \
+        --json "$out/${case_name}_comparison.json"; then
+        ran_solver=yes
+    fi
+fi
+
 echo
 echo "Results of $case_name are in $out:"
 row() { printf '  %-28s %s\n' "$1" "$2"; }
@@ -30,3 +51,7 @@ row "$case_name.bsp" "particles (binary; doc/file-formats.md)"
 row "${case_name}_All.vtp" "particles for ParaView (also _Bound.vtp, _Fluid.vtp)"
 row "${case_name}_particles.png" "particles coloured by type, with boundary surface normals"
 row "gencase.log" "the gencase log"
+if [ "$ran_solver" = yes ]; then
+    row "original/, modified/" "blocksph runs: floatings/Floating_mk*.csv, particles/*.pvd, Run.out, Run.csv"
+    row "${case_name}_comparison.png" "original vs modified MSDEM vs theory (errors in _comparison.json)"
+fi
