@@ -123,15 +123,25 @@ void ModifiedMsdem::findSurfaceRecords(const ParticleView& particles) {
             neighbours_.forEachPartner(particles, i, [&](std::uint32_t j, const Vec3& rij, double) {
                 Vec3 n = normals[j].cast<double>();
                 const double length = n.norm();
-                if (!(length > 0)) {
-                    return;  // no surface here (deep inside a solid)
+                double offset = offsets ? static_cast<double>(offsets[j]) : radius;
+                if (length > 0) {
+                    n /= length;
+                } else {
+                    // No surface normal: opposite faces cancelled (a plate one particle thick,
+                    // the middle layer of a three-layer wall). Such a sphere can be met from
+                    // either side, so it acts as a sphere: normal along the line of centres,
+                    // surface dp/2 in front of its centre (an exact contact, never tunnelling).
+                    const double r = rij.norm();
+                    if (!(r > 0)) {
+                        return;
+                    }
+                    n = rij / r;
+                    offset = radius;
                 }
-                n /= length;
                 const double along = rij.dot(n);
                 if (along <= 0) {
                     return;  // i is behind j's surface
                 }
-                const double offset = offsets ? static_cast<double>(offsets[j]) : radius;
                 const double lateral = (rij - along * n).norm();
                 Candidate c;
                 c.j = j;

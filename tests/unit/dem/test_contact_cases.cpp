@@ -87,9 +87,11 @@ TEST(NormalSource, EstimatedUsesHalfDpOffset) {
     EXPECT_NEAR(r.normalForce[0].z(), expected, 1e-9 * expected);
 }
 
-// Filters: a sphere behind the surface, or over particles without a normal, gets nothing from
-// the modified model (the original still sees the zero-normal particles).
-TEST(Filters, BehindSurfaceAndZeroNormalIgnored) {
+// Filters: a sphere behind the surface gets nothing from the modified model. Particles without
+// a normal (opposite faces cancelled: a plate one particle thick) act as spheres: the line of
+// centres is the normal and the surface is dp/2 in front of the centre, so they can be met from
+// either side and nothing tunnels through them (HardCases.FastImpactOnAOneLayerWallDoesNotTunnel).
+TEST(Filters, BehindSurfaceIgnoredZeroNormalActsAsSphere) {
     const double overlap = 0.01 * kDp;
     {
         test::Scene scene;
@@ -100,16 +102,24 @@ TEST(Filters, BehindSurfaceAndZeroNormalIgnored) {
         EXPECT_EQ(test::computeOnce(test::testSetup(DemModel::Modified, false), scene).contacts[0],
                   0);
     }
-    test::Scene scene;
-    scene.addFloor(3, 3);
-    for (Vec3f& n : scene.normal) {
-        n.setZero();
+    for (double side : {1.0, -1.0}) {
+        test::Scene scene;
+        scene.addFloor(3, 3);
+        for (Vec3f& n : scene.normal) {
+            n.setZero();
+        }
+        const Vec3 x(0, 0, side * (kDp - overlap));
+        const int b = scene.addBody(0.1, x);
+        scene.addSphere(b, x);
+        const ContactResult r =
+            test::computeOnce(test::testSetup(DemModel::Modified, false), scene);
+        EXPECT_EQ(r.contacts[0], 1);
+        // Pushed away from the plate on either side, along the line of centres (z).
+        EXPECT_GT(side * r.normalForce[0].z(), 0);
+        EXPECT_NEAR(r.normalForce[0].x(), 0, 1e-9 * std::abs(r.normalForce[0].z()));
+        EXPECT_EQ(test::computeOnce(test::testSetup(DemModel::Original, false), scene).contacts[0],
+                  1);
     }
-    const Vec3 x(0, 0, kDp - overlap);
-    const int b = scene.addBody(0.1, x);
-    scene.addSphere(b, x);
-    EXPECT_EQ(test::computeOnce(test::testSetup(DemModel::Modified, false), scene).contacts[0], 0);
-    EXPECT_EQ(test::computeOnce(test::testSetup(DemModel::Original, false), scene).contacts[0], 1);
 }
 
 // A body never contacts itself; fluid particles are ignored.
