@@ -9,6 +9,11 @@ every step by events); a slipping pivot (kinetic friction, the corner kept on th
 the constraint) if the cone is violated; flight if N would become negative; the reference stops
 at the landing, the first contact of another corner (the front face reaching the floor).
 RK4 with a small step (1e-5 s) and event location by bisection to 1e-12 s.
+
+Corner geometry (corner_radius, planar_box.py): 0 is the sharp rigid box, the paper's
+"theoretical solution" (Fig. 5(b)); dp/2 is the contact surface of the multi-sphere box at
+particle spacing dp (corner discs of radius dp/2, centres dp/2 inside the nominal corners), which
+tips about a corner that rolls and whose gravity lever arm is w/2 - dp/2 instead of w/2.
 """
 import argparse
 import math
@@ -32,23 +37,28 @@ T_END = 2.0  # s, the case's TimeMax: the landing is well before
 DT = 1e-5  # s
 
 
-def tipping_force(width=WIDTH, height=HEIGHT, mass=MASS, gravity=GRAVITY):
-    """Smallest centroid force that tips the box about its front corner: F h/2 = m g w/2."""
-    return mass * gravity * width / height
+def tipping_force(width=WIDTH, height=HEIGHT, mass=MASS, gravity=GRAVITY, corner_radius=0.0):
+    """Smallest centroid force that tips the box about its front corner: F h/2 = m g w/2; with
+    corners rounded to r the box rests on the disc's lowest point, w/2 - r from the centroid:
+    F h/2 = m g (w/2 - r)."""
+    return mass * gravity * (width - 2.0 * corner_radius) / height
 
 
 def solve(width=WIDTH, height=HEIGHT, mass=MASS, mu=FRICTION, force_table=FORCE_TABLE,
-          t_end=T_END, dt=DT, gravity=GRAVITY, start_angle_deg=0.0):
+          t_end=T_END, dt=DT, gravity=GRAVITY, start_angle_deg=0.0, corner_radius=0.0):
     """Returns (trajectory, log). trajectory.sample(t) -> cx, cz, vx, vz, roty (deg) of the
     centroid; log lists (time, event). start_angle_deg > 0 starts the box already tilted about
-    its front corner, at rest (used by the tests)."""
-    box = planar_box.Box(width, height, mass, mu, gravity)
+    its front corner, at rest (used by the tests). corner_radius: 0 for the sharp box, dp/2 for
+    the multi-sphere box's contact surface (module docstring)."""
+    box = planar_box.Box(width, height, mass, mu, gravity, corner_radius=corner_radius)
     force = planar_box.piecewise_linear(force_table)
     breakpoints = [r[0] for r in force_table]
     phi0 = math.radians(start_angle_deg)
-    # Front bottom corner at (w, 0): the box stands on [0, w] x [0, h].
+    # The box stands on [0, w] x [0, h]: the front bottom corner (its rounding centre) at
+    # (w - r, r) upright; tilted by phi0 it has rolled forward by r phi0.
+    r = corner_radius
     dx, dz = box.offset("front_bottom", phi0)
-    y0 = [width - dx, -dz, 0.0, 0.0, phi0, 0.0]
+    y0 = [width - r + r * phi0 - dx, r - dz, 0.0, 0.0, phi0, 0.0]
     t_rest = 0.0
     if start_angle_deg == 0.0:
         t_rest = _tipping_start(box, force_table, force, t_end)
@@ -67,7 +77,7 @@ def _tipping_start(box, table, force, t_end):
     """First time F(t) exceeds the tipping force (exact on the piecewise linear table). The box
     must tip before it can slide (F_tip < mu m g, i.e. mu > w/h) and must not be pushed
     backwards while at rest: neither motion is modelled."""
-    f_tip = tipping_force(box.w, box.h, box.m, box.g)
+    f_tip = tipping_force(box.w, box.h, box.m, box.g, box.r)
     if f_tip >= box.mu * box.m * box.g:
         raise ValueError("mu <= w/h: the force slides the box before it tips (not modelled)")
     knots = [0.0] + [r[0] for r in table if 0.0 < r[0] < t_end] + [t_end]
@@ -125,9 +135,11 @@ def main(argv=None):
     p.add_argument("--dt", type=float, default=DT, help="RK4 step, s")
     p.add_argument("--dt-out", type=float, default=1e-3, help="output interval, s")
     p.add_argument("--mu", type=float, default=FRICTION)
+    p.add_argument("--corner-radius", type=float, default=0.0,
+                   help="corner rounding r, m: 0 (default) the sharp box, dp/2 the multi-sphere box")
     a = p.parse_args(argv)
     try:
-        traj, log = solve(mu=a.mu, dt=a.dt)
+        traj, log = solve(mu=a.mu, dt=a.dt, corner_radius=a.corner_radius)
     except (ValueError, planar_box.UnmodelledMotion) as e:
         print("%s: error: %s" % (os.path.basename(__file__), e), file=sys.stderr)
         return 2

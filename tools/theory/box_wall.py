@@ -13,6 +13,10 @@ the floor and its back top corner is on the wall at (0, h cos theta0). Phases (p
     slides on the floor (stick / reversal / lift-off handled);
   * landing: the first contact of another corner (the box lying on its former wall face).
 Released from rest, the box moves only if the full friction cannot hold it (checked).
+
+Corner geometry (corner_radius, planar_box.py): 0 is the sharp rigid box, the paper's
+"theoretical solution"; dp/2 is the contact surface of the multi-sphere box at spacing dp (corner
+discs of radius dp/2 touching floor and wall).
 """
 import argparse
 import math
@@ -36,19 +40,24 @@ DT = 1e-5  # s
 FLOOR_CORNER, WALL_CORNER = "back_bottom", "back_top"
 
 
-def initial_state(theta0_deg=THETA0_DEG, width=WIDTH, height=HEIGHT):
+def initial_state(theta0_deg=THETA0_DEG, width=WIDTH, height=HEIGHT, corner_radius=0.0):
     """Centroid at rest with the floor corner on z = 0 and the wall corner on x = 0:
-    c = (h/2 sin theta0 + w/2 cos theta0, h/2 cos theta0 + w/2 sin theta0)."""
+    c = (h/2 sin theta0 + w/2 cos theta0, h/2 cos theta0 + w/2 sin theta0) for sharp corners.
+    Rounded to r, a corner disc's centre sits at (r, +-r) from the nominal corner in the box
+    frame, so at the sharp position its lowest (leftmost) point is (cos theta0 + sin theta0 - 1) r
+    above the floor (right of the wall): the box is moved by that much down and left."""
     th = math.radians(theta0_deg)
-    return [0.5 * height * math.sin(th) + 0.5 * width * math.cos(th),
-            0.5 * height * math.cos(th) + 0.5 * width * math.sin(th), 0.0, 0.0, -th, 0.0]
+    shift = (math.cos(th) + math.sin(th) - 1.0) * corner_radius
+    return [0.5 * height * math.sin(th) + 0.5 * width * math.cos(th) - shift,
+            0.5 * height * math.cos(th) + 0.5 * width * math.sin(th) - shift, 0.0, 0.0, -th, 0.0]
 
 
 def solve(width=WIDTH, height=HEIGHT, mass=MASS, mu=FRICTION, theta0_deg=THETA0_DEG,
-          t_end=T_END, dt=DT, gravity=GRAVITY):
-    """Returns (trajectory, log): trajectory.sample(t) -> cx, cz, vx, vz, roty (deg)."""
-    box = planar_box.Box(width, height, mass, mu, gravity)
-    y0 = initial_state(theta0_deg, width, height)
+          t_end=T_END, dt=DT, gravity=GRAVITY, corner_radius=0.0):
+    """Returns (trajectory, log): trajectory.sample(t) -> cx, cz, vx, vz, roty (deg).
+    corner_radius: 0 for the sharp box, dp/2 for the multi-sphere box (module docstring)."""
+    box = planar_box.Box(width, height, mass, mu, gravity, corner_radius=corner_radius)
+    y0 = initial_state(theta0_deg, width, height, corner_radius)
     phase = planar_box.Phase("two", box, lambda t: 0.0, FLOOR_CORNER, +1, WALL_CORNER, -1)
     # Leaving rest needs the box to turn away from the wall (omega = -theta' < 0) even against
     # the full friction; otherwise static friction holds it.
@@ -87,9 +96,11 @@ def main(argv=None):
     p.add_argument("--dt-out", type=float, default=1e-3, help="output interval, s")
     p.add_argument("--mu", type=float, default=FRICTION)
     p.add_argument("--theta0", type=float, default=THETA0_DEG, help="degrees from vertical")
+    p.add_argument("--corner-radius", type=float, default=0.0,
+                   help="corner rounding r, m: 0 (default) the sharp box, dp/2 the multi-sphere box")
     a = p.parse_args(argv)
     try:
-        traj, log = solve(mu=a.mu, theta0_deg=a.theta0, dt=a.dt)
+        traj, log = solve(mu=a.mu, theta0_deg=a.theta0, dt=a.dt, corner_radius=a.corner_radius)
     except (ValueError, planar_box.UnmodelledMotion) as e:
         print("%s: error: %s" % (os.path.basename(__file__), e), file=sys.stderr)
         return 2

@@ -8,8 +8,17 @@ d = R(phi) b = (b_x cos phi + b_z sin phi, -b_x sin phi + b_z cos phi); hence
 d' = omega (d_z, -d_x) and d'' = alpha (d_z, -d_x) - omega^2 d. A force f at that point gives the
 torque tau_y = d_z f_x - d_x f_z.
 
+Corners may be rounded to a radius r (Box.corner_radius; 0: sharp): the contact surface of a
+multi-sphere box, whose outer spheres are discs of radius dp/2 with centres dp/2 inside the
+nominal box, is the nominal box with its corners rounded to r = dp/2. A rounded corner is then
+a disc of radius r whose centre (the "corner" below, dp/2 inside the nominal corner) stays r
+above the floor (r right of the wall); the contact point is r below (left of) it, so forces act
+at p = d + (0, -r) on the floor and p = e + (-r, 0) on the wall, and a stuck corner rolls: its
+centre moves by r dphi along the floor. With r = 0 every formula below is the sharp corner.
+
 Contact phases (Coulomb friction with mu_s = mu_k = mu):
-  * stick:  one corner on the floor, not moving; unknowns alpha, H (friction), N (normal);
+  * stick:  one corner on the floor, its contact point not moving (a rounded corner rolls);
+            unknowns alpha, H (friction), N (normal);
   * slip:   one corner on the floor, sliding in direction s = +-1; H = -mu s N;
   * two:    one corner sliding on the floor (s_f) and one on the wall (s_w, vertical);
   * flight: no contact.
@@ -40,21 +49,35 @@ class UnmodelledMotion(RuntimeError):
 
 
 class Box:
-    def __init__(self, width, height, mass, mu, gravity, inertia=None):
+    def __init__(self, width, height, mass, mu, gravity, inertia=None, corner_radius=0.0):
         self.w, self.h, self.m, self.mu, self.g = width, height, mass, mu, gravity
         # Uniform rectangle about its centroid (per metre in 2D): I = m (w^2 + h^2) / 12.
         self.inertia = inertia if inertia is not None else mass * (width**2 + height**2) / 12.0
+        if not 0.0 <= corner_radius < 0.5 * min(width, height):
+            raise ValueError("corner radius %g outside [0, min(w, h)/2)" % corner_radius)
+        self.r = corner_radius
 
     def offset(self, corner, phi):
-        """d = R(phi) b: centroid to corner."""
+        """d = R(phi) b: centroid to the corner (to the centre of its rounding when r > 0)."""
         fx, fz = CORNERS[corner]
-        bx, bz = 0.5 * self.w * fx, 0.5 * self.h * fz
+        bx, bz = (0.5 * self.w - self.r) * fx, (0.5 * self.h - self.r) * fz
         c, s = math.cos(phi), math.sin(phi)
         return bx * c + bz * s, -bx * s + bz * c
 
     def corner_state(self, corner, y):
-        """Position and velocity of a corner."""
+        """Position and velocity of a corner (of the centre of its rounding when r > 0)."""
         dx, dz = self.offset(corner, y[4])
+        om = y[5]
+        return (y[0] + dx, y[1] + dz), (y[2] + om * dz, y[3] - om * dx)
+
+    def contact_state(self, corner, y, surface):
+        """Position of the corner's point nearest the floor (surface FLOOR) or the wall (WALL),
+        and the velocity of the body point there (zero for a stuck, rolling corner)."""
+        dx, dz = self.offset(corner, y[4])
+        if surface == FLOOR:
+            dz -= self.r
+        else:
+            dx -= self.r
         om = y[5]
         return (y[0] + dx, y[1] + dz), (y[2] + om * dz, y[3] - om * dx)
 
@@ -110,18 +133,24 @@ class Phase:
         if self.kind == "flight":
             return fx_ext / m, -g, 0.0, {}
         dx, dz = b.offset(self.floor_corner, y[4])
+        r = b.r
         if self.kind == "stick":
-            # Corner acceleration zero: a = -alpha (d_z, -d_x) + omega^2 d; with
-            # m a = (F + H, N - m g) and I alpha = d_z H - d_x N:
-            # alpha (I + m |d|^2) = -d_z F - m g d_x.
-            alpha = (-dz * fx_ext - m * g * dx) / (inertia + m * (dx * dx + dz * dz))
-            ax = -alpha * dz + om2 * dx
+            # The corner centre C = c + d rolls: C'' = (r alpha, 0), with
+            # d'' = alpha (d_z, -d_x) - omega^2 d, so a = ((r - d_z) alpha + omega^2 d_x,
+            # d_x alpha + omega^2 d_z); with m a = (F + H, N - m g) and
+            # I alpha = (d_z - r) H - d_x N (forces at p = d + (0, -r)):
+            # alpha (I + m ((r - d_z)^2 + d_x^2)) = (r - d_z) F - m g d_x - m r d_x omega^2.
+            # r = 0: the sharp corner, a = -alpha (d_z, -d_x) + omega^2 d.
+            lever = r - dz
+            alpha = (lever * fx_ext - m * g * dx - m * r * dx * om2) / (
+                inertia + m * (lever * lever + dx * dx))
+            ax = lever * alpha + om2 * dx
             az = alpha * dx + om2 * dz
             return ax, az, alpha, {"H": m * ax - fx_ext, "N": m * az + m * g}
         if self.kind == "slip":
-            # Corner stays at z = 0: a_z = alpha d_x + omega^2 d_z, N = m (g + a_z),
-            # H = -mu s N, I alpha = d_z H - d_x N = N k with k = -(mu s d_z + d_x).
-            k = -(mu * self.s * dz + dx)
+            # Corner centre stays at z = r: a_z = alpha d_x + omega^2 d_z, N = m (g + a_z),
+            # H = -mu s N, I alpha = (d_z - r) H - d_x N = N k with k = -(mu s (d_z - r) + d_x).
+            k = -(mu * self.s * (dz - r) + dx)
             alpha = m * (g + om2 * dz) * k / (inertia - m * dx * k)
             az = alpha * dx + om2 * dz
             n = m * (g + az)
@@ -131,10 +160,11 @@ class Phase:
         ex, ez = b.offset(self.wall_corner, y[4])
         # Unknowns (alpha, N_f, N_w); a_x = -alpha e_z + omega^2 e_x, a_z = alpha d_x + omega^2 d_z.
         # m a_x = F + N_w - mu s N_f;  m a_z = N_f - mu s_w N_w - m g;
-        # I alpha = d_z (-mu s N_f) - d_x N_f + e_z N_w - e_x (-mu s_w N_w).
+        # I alpha = (d_z - r) (-mu s N_f) - d_x N_f + e_z N_w - (e_x - r) (-mu s_w N_w)
+        # (floor force at d + (0, -r), wall force at e + (-r, 0)).
         a = [[-m * ez, mu * self.s, -1.0],
              [m * dx, -1.0, mu * self.s_w],
-             [inertia, mu * self.s * dz + dx, -(ez + mu * self.s_w * ex)]]
+             [inertia, mu * self.s * (dz - r) + dx, -(ez + mu * self.s_w * (ex - r))]]
         rhs = [fx_ext - m * om2 * ex, -m * g - m * om2 * dz, 0.0]
         alpha, nf, nw = _solve3(a, rhs)
         ax = -alpha * ez + om2 * ex
@@ -192,7 +222,7 @@ def simulate(box, y0, phase, t_end, dt, breakpoints=(), wall=False, stop_on_omeg
         elif name == "slip_stops":
             phase = Phase("stick", box, phase.force, phase.floor_corner)
         elif name == "wall_separation":
-            vx = box.corner_state(phase.floor_corner, y)[1][0]
+            vx = box.contact_state(phase.floor_corner, y, FLOOR)[1][0]
             phase = Phase("slip", box, phase.force, phase.floor_corner, 1 if vx >= 0 else -1)
         elif name in ("floor_separation", "wall_slip_reverses"):
             raise UnmodelledMotion("t = %.6f s: %s in the two-contact phase" % (t, name))
@@ -215,14 +245,14 @@ def _events(box, phase, wall, force_scale, stop_on_omega_zero):
     free = [c for c in CORNERS if c not in touching]
 
     def lowest_free_corner(t, y):
-        return min(box.corner_state(c, y)[0][1] for c in free)
+        return min(box.contact_state(c, y, FLOOR)[0][1] for c in free)
 
     events.append(ode.Event("landing", lowest_free_corner, -1))
     if wall:
         wall_free = [c for c in CORNERS if c != phase.wall_corner]
 
         def leftmost(t, y):
-            return min(box.corner_state(c, y)[0][0] for c in wall_free)
+            return min(box.contact_state(c, y, WALL)[0][0] for c in wall_free)
 
         events.append(ode.Event("wall_contact", leftmost, -1))
     noise = FORCE_NOISE * force_scale
@@ -235,13 +265,13 @@ def _events(box, phase, wall, force_scale, stop_on_omega_zero):
     if phase.kind == "slip":
         corner, s = phase.floor_corner, phase.s
         events.append(ode.Event(
-            "slip_stops", lambda t, y: s * box.corner_state(corner, y)[1][0], -1))
+            "slip_stops", lambda t, y: s * box.contact_state(corner, y, FLOOR)[1][0], -1))
     if phase.kind == "two":
         events.append(ode.Event("wall_separation",
                                 lambda t, y: phase.accel(t, y)[3]["N_wall"], -1))
         wc, sw = phase.wall_corner, phase.s_w
         events.append(ode.Event("wall_slip_reverses",
-                                lambda t, y: sw * box.corner_state(wc, y)[1][1], -1))
+                                lambda t, y: sw * box.contact_state(wc, y, WALL)[1][1], -1))
     if stop_on_omega_zero:
         events.append(ode.Event("omega_zero", lambda t, y: y[5], 0))
     return events

@@ -11,7 +11,11 @@
      the nodes inside, 0.005..0.095 in x and 0.005..0.995 in z (10 x 100 = 1000), so their disc
      surface is the nominal box and it touches the floor with zero overlap.
      Tipping: F h/2 > m g w/2, i.e. F > m g w/h = 196.2 N; sliding upright would need
-     F > mu m g = 1177 N. The force is 400 N for 0.3 s, then drops to 0 within 1 ms. -->
+     F > mu m g = 1177 N. The force is 400 N for 0.3 s, then drops to 0 within 1 ms.
+     The particles' contact surface has its corners rounded to dp/2 (discs of radius dp/2): the
+     multi-sphere box tips from F > m g (w - dp)/h = 176.6 N and rolls on its corner disc;
+     box_topple.py with corner radius 0.005 m is that reference, 0 (default) the sharp one.
+     Other dp: tools/theory/box_cases.py BoxTopple2D DP OUT_Def.xml. -->
 <case>
     <casedef>
         <constantsdef>
@@ -84,6 +88,7 @@
             <parameter key="DemModel" value="modified" comment="original | modified" />
             <parameter key="TimeMax" value="2" comment="the theory lands at 1.144 s" />
             <parameter key="TimeOut" value="0.005" />
+            <parameter key="TimeOutExtra" value="0.0005" comment="body history every 0.5 ms: the comparison interpolates it linearly, and at 5 ms the landing (a velocity jump inside one interval) alone gave 5-6 % of error" />
         </parameters>
     </execution>
 </case>

@@ -11,10 +11,15 @@
      Box: drawn in its own frame as [0, w] x [0, h] (w = 0.1, h = 1.0) on the body lattice
      (particles at 0.005..0.095 x 0.005..0.995 of that frame, so the disc surface is the nominal
      box), turned by theta0 = 30 deg from the vertical towards the wall (roty = -30 deg: positive
-     roty turns +z towards +x) and moved so that its bottom-left corner (frame origin) is at
-     (h sin theta0, 0) = (0.5, 0): then its top-left corner is at (0.5 - h sin 30, h cos 30) =
-     (0, 0.866025), on the wall. Centroid: (h/2 sin 30 + w/2 cos 30, h/2 cos 30 + w/2 sin 30)
-     = (0.293301, 0.458013). -->
+     roty turns +z towards +x). Its contact surface is the nominal box with the corners rounded
+     to dp/2 (discs of radius dp/2 centred dp/2 inside each corner), so placed with its nominal
+     bottom-left corner at (h sin theta0, 0) = (0.5, 0) (its top-left corner then at
+     (0, h cos 30) on the wall) its corner discs would stand (cos 30 + sin 30 - 1) dp/2 =
+     0.00183 m clear of floor and wall and the box would first fall that far. It is moved
+     0.00183 m down and left so that both discs touch: frame origin at (0.5 - 0.00183, -0.00183).
+     Centroid: (h/2 sin 30 + w/2 cos 30 - 0.00183, h/2 cos 30 + w/2 sin 30 - 0.00183)
+     = (0.291471, 0.456183), as tools/theory/box_wall.py initial_state(corner_radius=dp/2).
+     Other dp: tools/theory/box_cases.py BoxWall2D DP OUT_Def.xml. -->
 <case>
     <casedef>
         <constantsdef>
@@ -50,7 +55,7 @@
                         <size x="0.02" y="2" z="1.09" />
                     </drawbox>
                     <setmkbound mk="1" comment="box" />
-                    <move x="0.5" y="0" z="0" comment="bottom-left corner at (h sin 30, 0)" />
+                    <move x="0.4981698730" y="0" z="-0.0018301270" comment="bottom-left corner at (h sin 30, 0) moved by -(cos 30 + sin 30 - 1) dp/2 in x and z: the corner discs touch floor and wall" />
                     <rotate ang="-30" x="0" y="1" z="0" comment="roty = -theta0" />
                     <drawbox lattice="body" comment="nominal box [0, 0.1] x [0, 1] in its own frame: the box of the centres, dp/2 inside">
                         <boxfill>solid</boxfill>
@@ -65,8 +70,8 @@
         <floatings>
             <floating mkbound="1" property="block">
                 <massbody value="200" units_comment="kg per metre of width" />
-                <center x="0.2933013" y="0" z="0.4580127"
-                        comment="(h/2 sin 30 + w/2 cos 30, h/2 cos 30 + w/2 sin 30)" />
+                <center x="0.2914711" y="0" z="0.4561826"
+                        comment="(h/2 sin 30 + w/2 cos 30, h/2 cos 30 + w/2 sin 30) - 0.00183 (1, 1)" />
                 <inertia x="16.8333333" y="16.8333333" z="16.8333333"
                          comment="m (w^2 + h^2) / 12 about y (2D: only y is used)" />
             </floating>
@@ -91,6 +96,7 @@
             <parameter key="DemModel" value="modified" comment="original | modified" />
             <parameter key="TimeMax" value="1.5" comment="the theory lands at 0.582 s" />
             <parameter key="TimeOut" value="0.005" />
+            <parameter key="TimeOutExtra" value="0.0005" comment="body history every 0.5 ms: the comparison interpolates it linearly, and at 5 ms the landing (a velocity jump inside one interval) alone gave 5-6 % of error" />
         </parameters>
     </execution>
 </case>

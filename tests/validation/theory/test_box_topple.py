@@ -135,5 +135,86 @@ class BoxToppleTest(unittest.TestCase):
         self.assertAlmostEqual(float(prop.find("Sfric").get("value")), bt.FRICTION)
 
 
+class RoundedCornerTest(unittest.TestCase):
+    """Corners rounded to r (the multi-sphere box's contact surface, planar_box.py)."""
+
+    R = 0.005  # dp/2 at the case's dp = 0.01
+
+    def box(self, mu=bt.FRICTION, r=R):
+        return pb.Box(bt.WIDTH, bt.HEIGHT, bt.MASS, mu, bt.GRAVITY, corner_radius=r)
+
+    def test_tipping_threshold_uses_the_disc_contact_point(self):
+        # At rest the box stands on the disc's lowest point, w/2 - r from the centroid:
+        # F h/2 = m g (w/2 - r).
+        f_tip = bt.MASS * bt.GRAVITY * (bt.WIDTH / 2 - self.R) / (bt.HEIGHT / 2)
+        self.assertAlmostEqual(bt.tipping_force(corner_radius=self.R), f_tip, delta=1e-12)
+        with self.assertRaises(ValueError):
+            bt.solve(dt=DT, force_table=[(0.0, 0.99 * f_tip)], t_end=0.5, corner_radius=self.R)
+        traj, _ = bt.solve(dt=DT, force_table=[(0.0, 1.01 * f_tip)], t_end=0.5,
+                           corner_radius=self.R)
+        self.assertGreater(traj.sample([0.5])[0, 4], 0.0)
+
+    def test_initial_angular_acceleration_about_the_contact_point(self):
+        # At rest the body point at the contact P is the instantaneous centre: I_P alpha =
+        # F h/2 - m g (w/2 - r), I_P = I_c + m ((w/2 - r)^2 + (h/2)^2).
+        box = self.box()
+        y0 = [bt.WIDTH / 2, bt.HEIGHT / 2, 0, 0, 0, 0]
+        phase = pb.Phase("stick", box, lambda t: 400.0, "front_bottom")
+        arm_x, arm_z = bt.WIDTH / 2 - self.R, bt.HEIGHT / 2
+        i_p = box.inertia + bt.MASS * (arm_x**2 + arm_z**2)
+        expected = (400.0 * arm_z - bt.MASS * bt.GRAVITY * arm_x) / i_p
+        self.assertAlmostEqual(phase.accel(0.0, y0)[2], expected, delta=1e-12)
+
+    def test_stuck_corner_rolls_without_slip_and_conserves_energy(self):
+        # A large radius (5 cm) so that rolling is visible: the disc centre stays r above the
+        # floor and advances by r (phi - phi0); the contact point does not move.
+        r = 0.04
+        traj, log = bt.solve(dt=DT, mu=10.0, force_table=[(0.0, 0.0)], start_angle_deg=10.0,
+                             corner_radius=r)
+        self.assertTrue(log[-1][1].startswith("landing"))
+        box = self.box(mu=10.0, r=r)
+        (ts, ys), = phase_states(traj, "stick")
+        phi0 = math.radians(10.0)
+        x0 = box.corner_state("front_bottom", ys[0])[0][0]
+        self.assertAlmostEqual(x0, bt.WIDTH - r + r * phi0, delta=1e-12)
+        energy = [box.energy(y) for y in ys]
+        self.assertLess(np.ptp(energy) / (box.m * box.g * box.h), 1e-9)
+        for y in ys[:: max(1, len(ys) // 100)]:
+            (cx, cz), _ = box.corner_state("front_bottom", y)
+            self.assertAlmostEqual(cz, r, delta=1e-9)
+            self.assertAlmostEqual(cx, x0 + r * (y[4] - phi0), delta=1e-9)
+            _, (vx, vz) = box.contact_state("front_bottom", y, pb.FLOOR)
+            self.assertAlmostEqual(vx, 0.0, delta=1e-9)
+            self.assertAlmostEqual(vz, 0.0, delta=1e-9)
+
+    def test_lands_on_its_front_face_with_the_top_disc_on_the_floor(self):
+        traj, log = bt.solve(dt=DT, corner_radius=self.R)
+        names = [what.split(":")[0] for _, what in log]
+        self.assertEqual(names, ["start", "cone", "landing"])
+        s = traj.sample([bt.landing_time(log)])[0]
+        self.assertAlmostEqual(s[4], 90.0, delta=1e-6)
+        y = [s[0], s[1], s[2], s[3], math.radians(s[4]), 0.0]
+        box = self.box()
+        self.assertAlmostEqual(box.contact_state("front_top", y, pb.FLOOR)[0][1], 0.0, delta=1e-9)
+        # Lying on its front face, the centroid is w/2 above the floor.
+        self.assertAlmostEqual(s[1], bt.WIDTH / 2, delta=1e-9)
+
+    def test_radius_zero_is_the_sharp_box_and_small_radii_tend_to_it(self):
+        _, log0 = bt.solve(dt=DT)
+        _, log_r0 = bt.solve(dt=DT, corner_radius=0.0)
+        self.assertEqual(bt.landing_time(log0), bt.landing_time(log_r0))
+        # The landing moves by O(r): halving r halves the shift (to 5 %).
+        shifts = [bt.landing_time(bt.solve(dt=DT, corner_radius=r)[1]) - bt.landing_time(log0)
+                  for r in (0.004, 0.002)]
+        self.assertLess(shifts[0], 0.0)
+        self.assertAlmostEqual(shifts[1] / shifts[0], 0.5, delta=0.05)
+
+    def test_radius_outside_the_box_is_refused(self):
+        with self.assertRaises(ValueError):
+            self.box(r=bt.WIDTH / 2)
+        with self.assertRaises(ValueError):
+            self.box(r=-1e-3)
+
+
 if __name__ == "__main__":
     unittest.main()

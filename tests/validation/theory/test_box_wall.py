@@ -119,10 +119,14 @@ class BoxWallTest(unittest.TestCase):
         self.assertAlmostEqual(bw.landing_time(fine), bw.landing_time(self.log), delta=1e-8)
 
     def test_xml_case_matches_the_theory(self):
+        # The case places the multi-sphere box with its corner discs (radius dp/2) touching
+        # floor and wall: the rounded-corner initial state, the sharp one moved by
+        # (cos theta0 + sin theta0 - 1) dp/2 down and left.
         path = os.path.join(_paths.ROOT, "xml_cases", "BoxWall2D", "BoxWall2D_Def.xml")
         root = ET.parse(path).getroot()
+        dp = float(root.find("./casedef/geometry/definition").get("dp"))
         fl = root.find("./casedef/floatings/floating")
-        y0 = bw.initial_state()
+        y0 = bw.initial_state(corner_radius=dp / 2)
         centre = fl.find("center")
         self.assertAlmostEqual(float(centre.get("x")), y0[0], delta=1e-6)
         self.assertAlmostEqual(float(centre.get("z")), y0[1], delta=1e-6)
@@ -132,9 +136,63 @@ class BoxWallTest(unittest.TestCase):
         self.assertAlmostEqual(float(rot.get("ang")) * float(rot.get("y")), -bw.THETA0_DEG)
         move = main.find("move")
         th = math.radians(bw.THETA0_DEG)
-        self.assertAlmostEqual(float(move.get("x")), bw.HEIGHT * math.sin(th), delta=1e-12)
+        shift = (math.cos(th) + math.sin(th) - 1) * dp / 2
+        self.assertAlmostEqual(float(move.get("x")), bw.HEIGHT * math.sin(th) - shift, delta=1e-9)
+        self.assertAlmostEqual(float(move.get("z")), -shift, delta=1e-9)
         prop = root.find("./casedef/properties/property")
         self.assertAlmostEqual(float(prop.find("Kfric").get("value")), bw.FRICTION)
+
+
+class RoundedCornerWallTest(unittest.TestCase):
+    """Corners rounded to r (the multi-sphere box's contact surface, planar_box.py)."""
+
+    R = 0.005  # dp/2 at the case's dp = 0.01
+
+    def box(self, mu=bw.FRICTION, r=R):
+        return pb.Box(bw.WIDTH, bw.HEIGHT, bw.MASS, mu, bw.GRAVITY, corner_radius=r)
+
+    def test_initial_discs_touch_floor_and_wall(self):
+        box = self.box()
+        y0 = bw.initial_state(corner_radius=self.R)
+        self.assertAlmostEqual(box.contact_state(bw.FLOOR_CORNER, y0, pb.FLOOR)[0][1], 0.0,
+                               delta=1e-12)
+        self.assertAlmostEqual(box.contact_state(bw.WALL_CORNER, y0, pb.WALL)[0][0], 0.0,
+                               delta=1e-12)
+        for c in pb.CORNERS:  # every disc on the free side of floor and wall
+            self.assertGreaterEqual(box.contact_state(c, y0, pb.FLOOR)[0][1], -1e-12)
+            self.assertGreaterEqual(box.contact_state(c, y0, pb.WALL)[0][0], -1e-12)
+        # Independent check of the placement: the nominal (sharp) corners of that box lie
+        # (cos + sin - 1) r inside floor and wall.
+        sharp = pb.Box(bw.WIDTH, bw.HEIGHT, bw.MASS, bw.FRICTION, bw.GRAVITY)
+        th = math.radians(bw.THETA0_DEG)
+        inside = (math.cos(th) + math.sin(th) - 1) * self.R
+        self.assertAlmostEqual(sharp.corner_state(bw.FLOOR_CORNER, y0)[0][1], -inside, delta=1e-12)
+        self.assertAlmostEqual(sharp.corner_state(bw.WALL_CORNER, y0)[0][0], -inside, delta=1e-12)
+
+    def test_frictionless_rounded_box_keeps_its_discs_on_floor_and_wall_and_energy(self):
+        r = 0.03  # large, so that the disc offsets matter
+        traj, log = bw.solve(mu=0.0, dt=DT, corner_radius=r)
+        box = self.box(mu=0.0, r=r)
+        (ts, ys), = states(traj, bw.FLOOR_CORNER + " on floor")
+        e = [box.energy(y) for _, yy in states(traj, "") for y in yy]
+        self.assertLess(np.ptp(e) / (box.m * box.g * box.h), 1e-9)
+        phase = pb.Phase("two", box, lambda t: 0.0, bw.FLOOR_CORNER, +1, bw.WALL_CORNER, -1)
+        for t, y in zip(ts[::20], ys[::20]):
+            self.assertAlmostEqual(box.corner_state(bw.FLOOR_CORNER, y)[0][1], r, delta=1e-9)
+            self.assertAlmostEqual(box.corner_state(bw.WALL_CORNER, y)[0][0], r, delta=1e-9)
+            f = phase.accel(t, y)[3]
+            self.assertGreater(f["N"], 0.0)
+            self.assertGreaterEqual(f["N_wall"], -pb.FORCE_NOISE * box.m * box.g)
+
+    def test_rounded_case_sequence_and_landing(self):
+        traj, log = bw.solve(dt=DT, corner_radius=self.R)
+        names = [what.split(":")[0] for _, what in log]
+        self.assertEqual(names, ["start", "wall_separation", "landing"])
+        s = traj.sample([bw.landing_time(log)])[0]
+        self.assertAlmostEqual(s[4], -90.0, delta=1e-6)
+        self.assertAlmostEqual(s[1], bw.WIDTH / 2, delta=1e-9)  # lying on its former wall face
+        _, sharp = bw.solve(dt=DT)
+        self.assertLess(bw.landing_time(log), bw.landing_time(sharp))
 
 
 if __name__ == "__main__":
