@@ -22,7 +22,7 @@ blocksph_component(sph DEPENDS blocksph_common)
 # sqrt without errno: otherwise every sqrtf carries a branch and the SPH pair loops cannot vectorise.
 target_compile_options(blocksph_sph PRIVATE -fno-math-errno)
 blocksph_component(solver DEPENDS blocksph_common blocksph_casedef blocksph_io blocksph_rigid
-                   blocksph_dem)
+                   blocksph_dem blocksph_sph)
 
 add_executable(gencase apps/gencase_main.cpp)
 target_link_libraries(gencase PRIVATE blocksph_gencase blocksph_io blocksph_rigid blocksph_casedef

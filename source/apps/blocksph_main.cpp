@@ -1,5 +1,6 @@
 // blocksph: runs a case that gencase resolved (OUT/NAME.xml + OUT/NAME.bsp). This build runs
-// DEM-only cases (rigid blocks on solid boundaries, no fluid); the fluid solver is issue 4.
+// DEM-only cases (rigid blocks on solid boundaries) and fluid-only cases (WCSPH); the coupling
+// of fluid and blocks is issue 5.
 #include <omp.h>
 
 #include <cstdio>
@@ -25,8 +26,12 @@ and writes into OUTDIR (created; result files of a previous run there are replac
                                               (and TimeOutExtra); MKBOUND as in the XML
   OUTDIR/particles/PartBlocks_NNNN.vtp       boundary and block particles at every TimeOut
   OUTDIR/particles/PartBlocks.pvd            the time series for ParaView
+  OUTDIR/particles/PartFluid_NNNN.vtp        fluid cases: fluid particles at every TimeOut
+  OUTDIR/particles/PartFluid.pvd             (PartBound.vtp: the boundary, once)
   OUTDIR/Run.out                             the run log (configuration, progress, summary)
   OUTDIR/Run.csv                             one-line run summary
+Cases with blocks (floatings) and no fluid run the DEM; cases with fluid and no floatings run
+the WCSPH fluid; both together (the coupling) are not available yet.
 Command-line options override the case's XML parameters.
 
 options:

@@ -15,6 +15,7 @@
 #include "io/FloatingCsv.h"
 #include "io/VtkWriter.h"
 #include "solver/DemSolver.h"
+#include "solver/FluidRun.h"
 
 namespace blocksph::solver {
 namespace fs = std::filesystem;
@@ -236,6 +237,8 @@ RunSummary runCase(const std::string& casePrefix, const std::string& outDir,
 
 RunSummary runCase(Run run, const std::string& outDir, std::ostream& terminal,
                    const ContactModelFactory& factory) {
+    if (run.resolved.nfluid > 0)
+        return runFluidCase(run, outDir, terminal);  // fluid-only case (Setup refuses bodies)
     const auto wallStart = std::chrono::steady_clock::now();
     const auto wallSeconds = [&]() {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();

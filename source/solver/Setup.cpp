@@ -164,11 +164,14 @@ Run makeRun(casedef::CaseDef caseDef, casedef::ResolvedCase resolved, ParticleSe
             const CommandLineOverrides& overrides, const std::string& caseName) {
     const SourceLocation caseFile{caseDef.file, 0};
     checkParticlesMatch(resolved, particles, caseFile);
-    if (resolved.nfluid > 0) {
-        throw InputError(caseFile, "fluid particles",
-                         "the fluid solver is not available yet (issue 4); this build runs "
-                         "DEM-only cases",
-                         "a case without fluid (no <setmkfluid> drawing)");
+    // Fluid with fixed boundaries runs on the fluid path (FluidRun.h); fluid with floating
+    // bodies needs the fluid-body coupling (issue 5).
+    if (resolved.nfluid > 0 && (resolved.nfloating > 0 || !resolved.bodies.empty())) {
+        throw InputError(caseFile, "fluid particles with floating bodies",
+                         "the fluid solver is not available yet (issue 4) for cases that "
+                         "couple fluid and floating bodies (issue 5); this build runs DEM-only "
+                         "and fluid-only cases",
+                         "a case without fluid or without <floating> bodies");
     }
     if (!caseDef.motions.empty()) {
         throw InputError(caseDef.motions.front().loc, "<motion>",

@@ -1,0 +1,331 @@
+#include "solver/FluidRun.h"
+
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "common/AtomicFile.h"
+#include "io/VtkWriter.h"
+#include "sph/Eos.h"
+
+namespace blocksph::solver {
+namespace fs = std::filesystem;
+namespace {
+
+/// Output times are k TimeOut; a time within this fraction of TimeOut of one is on it.
+constexpr double kOutputTimeTolerance = 1e-9;
+/// Live progress on the terminal between outputs, at most this often (s of wall time).
+constexpr double kLiveProgressInterval = 5.0;
+/// getrusage reports ru_maxrss in KiB on Linux.
+constexpr double kKiBPerMiB = 1024.0;
+
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string format(const char* fmt, ...) {
+    char buf[1024];
+    va_list args;
+    va_start(args, fmt);
+    std::vsnprintf(buf, sizeof buf, fmt, args);
+    va_end(args);
+    return buf;
+}
+
+/// Prints to the terminal and to OUT/Run.out.
+class RunLog {
+  public:
+    RunLog(const std::string& path, std::ostream& terminal) : file_(path), terminal_(terminal) {
+        if (!file_)
+            throw std::runtime_error("cannot create " + path);
+    }
+    void line(const std::string& text) {
+        terminal_ << text << '\n' << std::flush;
+        file_ << text << '\n' << std::flush;
+    }
+    void terminalOnly(const std::string& text) { terminal_ << text << '\n' << std::flush; }
+
+  private:
+    std::ofstream file_;
+    std::ostream& terminal_;
+};
+
+template <typename T>
+std::string optionLine(const char* name, const Option<T>& o, const std::string& value,
+                       const char* unit = "") {
+    return format("  %-22s = %s%s%s  (%s)", name, value.c_str(), *unit ? " " : "", unit,
+                  toString(o.source));
+}
+
+std::string num(double v) {
+    return format("%g", v);
+}
+
+double peakMemoryMiB() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / kKiBPerMiB;
+}
+
+void logConfiguration(RunLog& log, const Run& run, const FluidOptions& f,
+                      const sph::ForceParams& p) {
+    const RunOptions& o = run.options;
+    const auto& k = run.resolved.constants;
+    log.line("Configuration (fluid path):");
+    log.line(optionLine("StepAlgorithm", f.stepAlgorithm, toString(f.stepAlgorithm.value)));
+    if (f.stepAlgorithm.value == StepAlgorithm::Verlet)
+        log.line(optionLine("VerletSteps", f.verletSteps, std::to_string(f.verletSteps.value)));
+    log.line(optionLine("Kernel", f.kernel, sph::toString(f.kernel.value)));
+    log.line(optionLine("ViscoTreatment", f.viscosity, sph::toString(f.viscosity.value)));
+    log.line(optionLine("Visco", f.visco, num(f.visco.value),
+                        f.viscosity.value == sph::ViscosityKind::Artificial ? "" : "m^2/s"));
+    log.line(optionLine("ViscoBoundFactor", f.viscoBoundFactor, num(f.viscoBoundFactor.value)));
+    log.line(optionLine("Boundary", f.boundary, sph::toString(f.boundary.value)));
+    log.line(optionLine("DensityDT", f.densityDiffusion, sph::toString(f.densityDiffusion.value)));
+    log.line(
+        optionLine("DensityDTvalue", f.densityDiffusionValue, num(f.densityDiffusionValue.value)));
+    log.line(optionLine("RhopOutMin", f.rhopOutMin, num(f.rhopOutMin.value), "kg/m^3"));
+    log.line(optionLine("RhopOutMax", f.rhopOutMax, num(f.rhopOutMax.value), "kg/m^3"));
+    log.line(optionLine("PartsOutMax", f.partsOutMax, num(f.partsOutMax.value)));
+    log.line(optionLine("TimeMax", o.timeMax, num(o.timeMax.value), "s"));
+    log.line(optionLine("TimeOut", o.timeOut, num(o.timeOut.value), "s"));
+    log.line(optionLine("DtIni", o.dtIni, o.dtIni.value > 0 ? num(o.dtIni.value) : "h/c0", ""));
+    log.line(optionLine("DtMin", o.dtMin, num(o.dtMin.value), "s"));
+    log.line(
+        optionLine("DtFixed", o.dtFixed, o.dtFixed.value > 0 ? num(o.dtFixed.value) : "off", ""));
+    log.line(optionLine("MaxSteps (--nsteps)", o.maxSteps,
+                        o.maxSteps.value >= 0 ? std::to_string(o.maxSteps.value) : "no limit"));
+    log.line(optionLine("Threads", o.threads, std::to_string(omp_get_max_threads())));
+    log.line(optionLine("VTK output", o.writeVtk, o.writeVtk.value ? "yes" : "no"));
+    log.line(
+        format("  time step              = CFL min(sqrt(h/|a|max), h/(max(c0, 10 Vmax) + h "
+               "nu_max)), CFL = %g",
+               k.cflnumber));
+    log.line(
+        format("Constants: %s, dp=%g m, h=%g m, c0=%g m/s, B=%g Pa, rho0=%g kg/m^3, "
+               "gamma=%g, gravity=(%g, %g, %g) m/s^2",
+               k.is2D ? "2D (x-z)" : "3D", k.dp, k.h, p.eos.soundSpeed(), p.eos.b, p.eos.rho0,
+               p.eos.gamma, k.gravity.x(), k.gravity.y(), k.gravity.z()));
+    const auto& r = run.resolved;
+    log.line(format("Particles: %u (fixed %u, moving %u, floating %u, fluid %u)", r.np, r.nfixed,
+                    r.nmoving, r.nfloating, r.nfluid));
+    log.line(format("Domain: (%g, %g, %g) to (%g, %g, %g) m", r.domainMin.x(), r.domainMin.y(),
+                    r.domainMin.z(), r.domainMax.x(), r.domainMax.y(), r.domainMax.z()));
+}
+
+/// The particles of one block of the state, with the standard arrays.
+void writeStateVtp(const std::string& path, const Run& run, const sph::FluidState& s,
+                   const sph::TaitEos& eos, bool fluid) {
+    const std::size_t begin = fluid ? s.nBound : 0, end = fluid ? s.size() : s.nBound;
+    const std::size_t count = end - begin;
+    std::vector<Vec3> points(count);
+    std::vector<std::uint32_t> idp(count);
+    std::vector<std::uint8_t> type(count);
+    std::vector<std::uint16_t> mk(count);
+    std::vector<float> vel(3 * count), rhop(count), press(count);
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t i = begin + k;
+        points[k] = Vec3(s.posX[i], s.posY[i], s.posZ[i]);
+        idp[k] = s.id[i];
+        type[k] = static_cast<std::uint8_t>(s.type[i]);
+        mk[k] = run.particles.mk[s.id[i]];
+        vel[3 * k] = s.velX[i], vel[3 * k + 1] = s.velY[i], vel[3 * k + 2] = s.velZ[i];
+        rhop[k] = s.rhop[i];
+        press[k] = static_cast<float>(eos.pressure(s.rhop[i]));
+    }
+    io::writeVtpPoints(path, points,
+                       {{"Idp", 1, idp},
+                        {"Type", 1, type},
+                        {"Mk", 1, mk},
+                        {"Vel", 3, vel},
+                        {"Rhop", 1, rhop},
+                        {"Press", 1, press}});
+}
+
+void removeOldResults(const fs::path& out) {
+    std::error_code ec;
+    const fs::path dir = out / "particles";
+    if (fs::is_directory(dir, ec)) {
+        for (const auto& e : fs::directory_iterator(dir, ec)) {
+            const std::string name = e.path().filename().string();
+            const bool ours = name.rfind("PartFluid", 0) == 0 || name.rfind("PartBound", 0) == 0;
+            if (ours && (e.path().extension() == ".vtp" || e.path().extension() == ".pvd"))
+                fs::remove(e.path(), ec);
+        }
+    }
+    fs::remove(out / "Run.csv", ec);
+}
+
+void createFolder(const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir)) {
+        throw InputError({}, "output folder '" + dir.string() + "'",
+                         "cannot be created: " + ec.message(), "a writable folder");
+    }
+}
+
+void writeSummaryCsv(const std::string& path, const Run& run, const FluidOptions& f,
+                     const RunSummary& s, const FluidRunStatistics& st) {
+    writeFileAtomically(
+        path,
+        [&](std::ostream& os) {
+            os << "case,step_algorithm,particles,fluid_start,fluid_end,steps,physical_time_s,"
+                  "wall_time_s,steps_per_s,ns_per_particle_step,peak_memory_mib,"
+                  "dts_adjusted_to_dtmin,excluded_position,excluded_density_low,"
+                  "excluded_density_high,exit_status\n";
+            os << run.caseName << ',' << toString(f.stepAlgorithm.value) << ',' << st.particles
+               << ',' << run.resolved.nfluid << ',' << st.fluidAtEnd << ',' << s.steps << ','
+               << format("%.9g,%.6g,%.6g,%.6g,%.1f", s.physicalTime, s.wallTime, st.stepsPerSecond,
+                         st.nsPerParticleStep, st.peakMemoryMiB)
+               << ',' << s.dtAdjustedToMin << ',' << st.excluded.position << ','
+               << st.excluded.densityLow << ',' << st.excluded.densityHigh << ','
+               << (s.status == ExitCode::Success ? "success" : "unstable") << '\n';
+        },
+        false);
+}
+
+}  // namespace
+
+RunSummary runFluidCase(const Run& run, const std::string& outDir, std::ostream& terminal,
+                        FluidRunStatistics* statistics) {
+    const auto wallStart = std::chrono::steady_clock::now();
+    const auto wallSeconds = [&]() {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    };
+    // Everything that can reject the case comes before the first file is written.
+    const FluidOptions fluidOptions = resolveFluidOptions(run.caseDef);
+    FluidSolver solver(run, fluidOptions);
+    const RunOptions& o = run.options;
+    const fs::path out(outDir);
+    createFolder(out);
+    if (o.writeVtk.value)
+        createFolder(out / "particles");
+    removeOldResults(out);
+
+    RunLog log((out / "Run.out").string(), terminal);
+    log.line("blocksph: case " + run.caseName + " (" + run.caseDef.file + ") -> " + outDir);
+    logConfiguration(log, run, fluidOptions, solver.forceParams());
+
+    const sph::TaitEos& eos = solver.forceParams().eos;
+    io::PvdWriter pvd((out / "particles" / "PartFluid.pvd").string());
+    int part = 0;
+    double lastOutputTime = -1;
+    const auto writeVtk = [&]() {
+        lastOutputTime = solver.time();
+        if (!o.writeVtk.value)
+            return;
+        const std::string name = format("PartFluid_%04d.vtp", part);
+        writeStateVtp((out / "particles" / name).string(), run, solver.state(), eos, true);
+        pvd.add(solver.time(), name);
+    };
+    const auto progress = [&](bool toLog) {
+        const double wall = wallSeconds();
+        const double t = solver.time();
+        const double left = t > 0 ? wall * (o.timeMax.value - t) / t : 0;
+        const std::string text = format(
+            "  part %04d  t=%11.6f s  steps %9lld  dt %10.4g s  fluid %8zu  wall %8.2f s  "
+            "%8.0f steps/s  left %.1f s",
+            part, t, static_cast<long long>(solver.steps()), solver.lastDt(),
+            solver.state().nFluid(), wall, wall > 0 ? solver.steps() / wall : 0.0, left);
+        toLog ? log.line(text) : log.terminalOnly(text);
+    };
+
+    log.line("Run:");
+    if (o.writeVtk.value)
+        writeStateVtp((out / "particles" / "PartBound.vtp").string(), run, solver.state(), eos,
+                      false);
+    writeVtk();
+    progress(true);
+
+    const double tOut = o.timeOut.value;
+    const double tMax = o.timeMax.value;
+    const double eps = kOutputTimeTolerance * tOut;
+    std::int64_t nextMain = 1;
+    RunSummary summary;
+    double lastLive = 0;
+    while (solver.time() < tMax - eps) {
+        if (o.maxSteps.value >= 0 && solver.steps() >= o.maxSteps.value)
+            break;
+        // Output times are k TimeOut exactly, computed, not accumulated.
+        const double mainTime = std::min(static_cast<double>(nextMain) * tOut, tMax);
+        try {
+            solver.step(mainTime);
+        } catch (const InstabilityError& e) {
+            summary.status = ExitCode::Unstable;
+            summary.message = e.what();
+            break;
+        }
+        for (const ExcludedParticle& x : solver.excludedLastStep()) {
+            log.line(format("  t=%.6f s: fluid particle %u excluded (%s)", x.time, x.id,
+                            toString(x.reason)));
+        }
+        const double t = solver.time();
+        const bool isMain = t >= mainTime - eps;
+        while (static_cast<double>(nextMain) * tOut <= t + eps)
+            ++nextMain;
+        if (isMain) {
+            ++part;
+            writeVtk();
+            progress(true);
+            lastLive = wallSeconds();
+        } else if (wallSeconds() - lastLive > kLiveProgressInterval) {
+            progress(false);
+            lastLive = wallSeconds();
+        }
+    }
+    if (summary.status == ExitCode::Unstable) {
+        log.line("*** The run went unstable: " + summary.message);
+        log.line(format("*** Last state t = %.9g s written to %s", solver.time(),
+                        o.writeVtk.value ? "particles/ (VTK)" : "nowhere (--no-vtk)"));
+        ++part;
+        writeVtk();
+    } else if (solver.time() != lastOutputTime) {
+        // Stopped by --nsteps between outputs: write the final state.
+        ++part;
+        writeVtk();
+        progress(true);
+    }
+
+    summary.steps = solver.steps();
+    summary.physicalTime = solver.time();
+    summary.wallTime = wallSeconds();
+    summary.dtAdjustedToMin = solver.dtAdjustedToMin();
+    FluidRunStatistics st;
+    st.particles = run.resolved.np;
+    st.fluidAtEnd = solver.state().nFluid();
+    st.excluded = solver.excluded();
+    st.stepsPerSecond = summary.wallTime > 0 ? summary.steps / summary.wallTime : 0;
+    const double particleSteps = static_cast<double>(st.particles) * summary.steps;
+    st.nsPerParticleStep = particleSteps > 0 ? 1e9 * summary.wallTime / particleSteps : 0;
+    st.peakMemoryMiB = peakMemoryMiB();
+    log.line("Summary:");
+    log.line(format("  particles %zu (fluid %u at the start, %zu at the end)", st.particles,
+                    run.resolved.nfluid, st.fluidAtEnd));
+    log.line(
+        format("  steps %lld, physical time %.9g s, wall time %.3f s, %.0f steps/s, "
+               "%.1f ns per particle per step",
+               static_cast<long long>(summary.steps), summary.physicalTime, summary.wallTime,
+               st.stepsPerSecond, st.nsPerParticleStep));
+    log.line(format("  peak memory %.1f MiB", st.peakMemoryMiB));
+    log.line(
+        format("  %lld DTs adjusted to DtMin", static_cast<long long>(summary.dtAdjustedToMin)));
+    log.line(format(
+        "  excluded fluid particles: %lld (position %lld, density below RhopOutMin "
+        "%lld, above RhopOutMax %lld)",
+        static_cast<long long>(st.excluded.total()), static_cast<long long>(st.excluded.position),
+        static_cast<long long>(st.excluded.densityLow),
+        static_cast<long long>(st.excluded.densityHigh)));
+    log.line(std::string("  exit status: ") +
+             (summary.status == ExitCode::Success ? "success (0)" : "unstable (3)"));
+    writeSummaryCsv((out / "Run.csv").string(), run, fluidOptions, summary, st);
+    if (statistics)
+        *statistics = st;
+    return summary;
+}
+
+}  // namespace blocksph::solver

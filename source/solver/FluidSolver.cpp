@@ -1,0 +1,444 @@
+#include "solver/FluidSolver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "common/InputError.h"
+#include "sph/BoundaryDensity.h"
+
+namespace blocksph::solver {
+namespace {
+
+/// A step that would end within this fraction of a step before an output time ends on it.
+constexpr double kStepStretchFraction = 0.01;
+/// Excluded particles listed per step in excludedLastStep() (the counts are always complete).
+constexpr std::size_t kMaxListedExclusions = 20;
+
+SourceLocation givenAt(const casedef::CaseDef& c, const std::string& key) {
+    const auto it = c.parameters.given.find(key);
+    return it != c.parameters.given.end() ? it->second : SourceLocation{c.file, 0};
+}
+
+OptionSource xmlOrDefault(const casedef::CaseDef& c, const std::string& key) {
+    return c.parameters.given.count(key) != 0 ? OptionSource::Xml : OptionSource::Default;
+}
+
+void requireCode(const casedef::CaseDef& c, const std::string& key, int value, int lo, int hi,
+                 const std::string& expected) {
+    if (value < lo || value > hi) {
+        throw InputError(givenAt(c, key), "parameter " + key,
+                         "value " + std::to_string(value) + " is not a valid code", expected);
+    }
+}
+
+}  // namespace
+
+const char* toString(StepAlgorithm a) {
+    return a == StepAlgorithm::Verlet ? "verlet" : "symplectic";
+}
+
+const char* toString(ExclusionReason r) {
+    switch (r) {
+        case ExclusionReason::Position:
+            return "position";
+        case ExclusionReason::DensityLow:
+            return "density-below-RhopOutMin";
+        case ExclusionReason::DensityHigh:
+            return "density-above-RhopOutMax";
+    }
+    return "?";
+}
+
+void ExclusionCounts::add(ExclusionReason r) {
+    switch (r) {
+        case ExclusionReason::Position:
+            ++position;
+            break;
+        case ExclusionReason::DensityLow:
+            ++densityLow;
+            break;
+        case ExclusionReason::DensityHigh:
+            ++densityHigh;
+            break;
+    }
+}
+
+FluidOptions resolveFluidOptions(const casedef::CaseDef& c) {
+    const casedef::ExecutionParameters& p = c.parameters;
+    FluidOptions o;
+    if (p.given.count("StepAlgorithm")) {
+        requireCode(c, "StepAlgorithm", p.stepAlgorithm, 1, 2, "1 (Verlet) or 2 (symplectic)");
+        o.stepAlgorithm.set(static_cast<StepAlgorithm>(p.stepAlgorithm), OptionSource::Xml);
+    }
+    if (p.verletSteps < 1) {
+        throw InputError(givenAt(c, "VerletSteps"), "parameter VerletSteps",
+                         "value " + std::to_string(p.verletSteps) + " is below 1",
+                         "a whole number >= 1 (DualSPHysics default 40)");
+    }
+    o.verletSteps.set(p.verletSteps, xmlOrDefault(c, "VerletSteps"));
+    requireCode(c, "Kernel", p.kernel, 1, 2, "1 (cubic spline) or 2 (Wendland)");
+    o.kernel.set(static_cast<sph::KernelKind>(p.kernel), xmlOrDefault(c, "Kernel"));
+    requireCode(c, "ViscoTreatment", p.viscoTreatment, 1, 3,
+                "1 (artificial), 2 (laminar+SPS) or 3 (laminar)");
+    o.viscosity.set(static_cast<sph::ViscosityKind>(p.viscoTreatment),
+                    xmlOrDefault(c, "ViscoTreatment"));
+    if (p.visco)
+        o.visco.set(*p.visco, OptionSource::Xml);
+    if (o.visco.value < 0) {
+        throw InputError(givenAt(c, "Visco"), "parameter Visco", "is negative",
+                         "alpha >= 0 (artificial) or a kinematic viscosity >= 0 (laminar)");
+    }
+    o.viscoBoundFactor.set(p.viscoBoundFactor, xmlOrDefault(c, "ViscoBoundFactor"));
+    requireCode(c, "Boundary", p.boundary, 1, 2, "1 (DBC) or 2 (Shepard average of the fluid)");
+    o.boundary.set(
+        p.boundary == 1 ? sph::BoundaryDensity::Dbc : sph::BoundaryDensity::ShepardAverage,
+        xmlOrDefault(c, "Boundary"));
+    requireCode(c, "DensityDT", p.densityDT, 0, 3,
+                "0 (none), 1 (Molteni), 2 (Fourtakas) or 3 (Fourtakas full)");
+    o.densityDiffusion.set(static_cast<sph::DensityDiffusion>(p.densityDT),
+                           xmlOrDefault(c, "DensityDT"));
+    o.densityDiffusionValue.set(p.densityDTvalue, xmlOrDefault(c, "DensityDTvalue"));
+    if (p.shifting != 0) {
+        throw InputError(givenAt(c, "Shifting"), "parameter Shifting",
+                         "shifting is not available in the fluid solver yet", "0 (no shifting)");
+    }
+    o.rhopOutMin.set(p.rhopOutMin, xmlOrDefault(c, "RhopOutMin"));
+    o.rhopOutMax.set(p.rhopOutMax, xmlOrDefault(c, "RhopOutMax"));
+    if (!(p.partsOutMax >= 0 && p.partsOutMax <= 1)) {
+        throw InputError(givenAt(c, "PartsOutMax"), "parameter PartsOutMax", "is outside [0, 1]",
+                         "a fraction of the fluid particles, 0 to 1");
+    }
+    o.partsOutMax.set(p.partsOutMax, xmlOrDefault(c, "PartsOutMax"));
+    return o;
+}
+
+sph::ForceParams makeForceParams(const Run& run, const FluidOptions& o) {
+    const casedef::ResolvedConstants& k = run.resolved.constants;
+    sph::ForceParams f;
+    f.dim = k.dim;
+    f.kernel = o.kernel.value;
+    f.h = k.h;
+    f.dp = k.dp;
+    f.eos = sph::TaitEos{k.rhop0, k.gamma, k.b};
+    f.viscosity = o.viscosity.value;
+    f.viscoValue = o.visco.value;
+    f.viscoBoundFactor = o.viscoBoundFactor.value;
+    f.densityDiffusion = o.densityDiffusion.value;
+    f.ddtValue = o.densityDiffusionValue.value;
+    f.gravityZ = k.gravity.z();
+    f.boundaryDensity = o.boundary.value;
+    return f;
+}
+
+FluidSolver::FluidSolver(const Run& run, const FluidOptions& options)
+    : run_(run), options_(options), params_(makeForceParams(run, options)) {
+    const casedef::ResolvedConstants& k = run.resolved.constants;
+    state_ = sph::makeFluidState(run.particles);
+    if (params_.viscosity == sph::ViscosityKind::LaminarSps)
+        state_.spsTauOverRho2.assign(state_.size(), 0.0f);
+    gravity_ = k.gravity;
+    domainMin_ = run.resolved.domainMin;
+    domainMax_ = run.resolved.domainMax;
+    h_ = k.h;
+    c0_ = params_.eos.soundSpeed();
+    cfl_ = k.cflnumber;
+    initialFluid_ = state_.nFluid();
+    const SourceLocation caseFile{run.caseDef.file, 0};
+    const bool densityCheck = options_.rhopOutMin.value < options_.rhopOutMax.value;
+    for (std::size_t i = state_.nBound; i < state_.size(); ++i) {
+        const double rho = state_.rhop[i];
+        if (densityCheck && (rho < options_.rhopOutMin.value || rho > options_.rhopOutMax.value)) {
+            throw InputError(caseFile, "fluid particle " + std::to_string(state_.id[i]),
+                             "starts with density " + std::to_string(rho) +
+                                 " kg/m^3, outside [RhopOutMin, RhopOutMax]",
+                             "a density range that holds the initial (hydrostatic) density");
+        }
+    }
+    // DtIni default h / c0 (notes §6.1); DtFixed overrides every step.
+    const RunOptions& ro = run.options;
+    nextDt_ = ro.dtFixed.value > 0 ? ro.dtFixed.value
+              : ro.dtIni.value > 0 ? ro.dtIni.value
+                                   : h_ / c0_;
+}
+
+void FluidSolver::sortByCells(std::vector<std::vector<float>*> floats,
+                              std::vector<std::vector<double>*> doubles) {
+    cells_.sortAndBin(state_, params_.dim, h_);
+    const std::vector<std::uint32_t>& perm = cells_.permutation();
+    std::vector<float> scratchF;
+    for (std::vector<float>* v : floats)
+        sph::applyPermutation(perm, *v, scratchF);
+    std::vector<double> scratchD;
+    for (std::vector<double>* v : doubles)
+        sph::applyPermutation(perm, *v, scratchD);
+}
+
+double FluidSolver::evaluate() {
+    if (params_.boundaryDensity == sph::BoundaryDensity::ShepardAverage)
+        sph::shepardBoundaryDensity(state_, cells_, params_.kernel, h_, params_.eos.rho0);
+    sph::computeForces(state_, cells_, params_, forces_);
+    if (params_.viscosity == sph::ViscosityKind::LaminarSps)
+        std::swap(state_.spsTauOverRho2, forces_.spsTauOverRho2);  // lags one evaluation
+    return sph::variableTimeStep(forces_.maxima, h_, c0_, cfl_);
+}
+
+double FluidSolver::clampToDtMin(double dt) {
+    const RunOptions& ro = run_.options;
+    if (ro.dtFixed.value > 0)
+        return ro.dtFixed.value;
+    if (dt < ro.dtMin.value) {
+        ++dtAdjusted_;
+        return ro.dtMin.value;
+    }
+    return dt;
+}
+
+double FluidSolver::shortened(double dt, double stopTime, bool& endsOnStop) const {
+    if (!(dt > 0) || !std::isfinite(dt)) {
+        std::ostringstream m;
+        m << "step " << steps_ + 1 << ", t = " << time_ << " s: invalid time step " << dt
+          << " s (non-finite forces)";
+        throw InstabilityError(m.str());
+    }
+    endsOnStop = time_ + (1.0 + kStepStretchFraction) * dt >= stopTime;
+    return endsOnStop ? stopTime - time_ : dt;
+}
+
+std::ptrdiff_t FluidSolver::firstNonFinite() const {
+    const std::ptrdiff_t n = std::ptrdiff_t(state_.size());
+    std::ptrdiff_t first = n;
+#pragma omp parallel for reduction(min : first)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const bool ok = std::isfinite(state_.posX[i]) && std::isfinite(state_.posY[i]) &&
+                        std::isfinite(state_.posZ[i]) && std::isfinite(state_.velX[i]) &&
+                        std::isfinite(state_.velY[i]) && std::isfinite(state_.velZ[i]) &&
+                        std::isfinite(state_.rhop[i]);
+        if (!ok)
+            first = std::min(first, i);
+    }
+    return first < n ? first : -1;
+}
+
+void FluidSolver::throwNonFinite(std::ptrdiff_t i, const char* stage) const {
+    std::ostringstream m;
+    m << "step " << steps_ + 1 << ", t = " << time_ << " s (" << stage << "): particle "
+      << state_.id[i] << " (" << toString(state_.type[i])
+      << ") has a non-finite position, velocity or density; try a smaller CFLnumber";
+    throw InstabilityError(m.str());
+}
+
+void FluidSolver::step(double stopTime) {
+    excludedLastStep_.clear();
+    if (options_.stepAlgorithm.value == StepAlgorithm::Symplectic)
+        stepSymplectic(stopTime);
+    else
+        stepVerlet(stopTime);
+}
+
+void FluidSolver::stepSymplectic(double stopTime) {
+    bool endsOnStop = false;
+    const double dt = shortened(nextDt_, stopTime, endsOnStop);
+    const std::ptrdiff_t nb = std::ptrdiff_t(state_.nBound);
+    const std::ptrdiff_t n = std::ptrdiff_t(state_.size());
+    const bool dbc = params_.boundaryDensity == sph::BoundaryDensity::Dbc;
+    const float rho0 = float(params_.eos.rho0);
+    const float gx = float(gravity_.x()), gy = float(gravity_.y()), gz = float(gravity_.z());
+    sph::FluidState& s = state_;
+
+    // Predictor: forces at state n (notes §6.1 step 2).
+    sortByCells({}, {});
+    const double dtPredictor = evaluate();
+    posX0_ = s.posX, posY0_ = s.posY, posZ0_ = s.posZ;
+    velX0_ = s.velX, velY0_ = s.velY, velZ0_ = s.velZ, rhop0_ = s.rhop;
+    const float half = float(0.5 * dt);
+    const double halfD = 0.5 * dt;
+    const sph::ForceOutput& f = forces_;
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = nb; i < n; ++i) {
+        s.posX[i] += halfD * s.velX[i];
+        s.posY[i] += halfD * s.velY[i];
+        s.posZ[i] += halfD * s.velZ[i];
+        s.velX[i] += half * (f.aceX[i] + gx);
+        s.velY[i] += half * (f.aceY[i] + gy);
+        s.velZ[i] += half * (f.aceZ[i] + gz);
+        s.rhop[i] += half * f.arhop[i];
+    }
+    if (dbc)
+        sph::dbcDensityUpdate(rhop0_.data(), f.arhop.data(), halfD, rho0, s.nBound, s.rhop.data());
+    if (const std::ptrdiff_t bad = firstNonFinite(); bad >= 0) {
+        s.posX = posX0_, s.posY = posY0_, s.posZ = posZ0_;
+        s.velX = velX0_, s.velY = velY0_, s.velZ = velZ0_, s.rhop = rhop0_;
+        throwNonFinite(bad, "predictor");
+    }
+
+    // Corrector: forces at n+1/2, update from state n (notes §6.1 step 3).
+    sortByCells({&velX0_, &velY0_, &velZ0_, &rhop0_}, {&posX0_, &posY0_, &posZ0_});
+    const double dtCorrector = evaluate();
+    const float dtf = float(dt);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const bool fluid = i >= nb;
+        if (!fluid && !dbc)
+            continue;
+        // eps = -(D/rho) dt; rho^{n+1} = rho^n (2 - eps)/(2 + eps): exact for a constant
+        // relative rate, and it keeps rho positive for any rate (Monaghan 2005).
+        const float eps = -(f.arhop[i] / s.rhop[i]) * dtf;
+        const float rho = rhop0_[i] * (2.0f - eps) / (2.0f + eps);
+        s.rhop[i] = fluid ? rho : std::max(rho0, rho);
+        if (!fluid)
+            continue;
+        const float vx = velX0_[i] + dtf * (f.aceX[i] + gx);
+        const float vy = velY0_[i] + dtf * (f.aceY[i] + gy);
+        const float vz = velZ0_[i] + dtf * (f.aceZ[i] + gz);
+        s.posX[i] = posX0_[i] + 0.5 * dt * (double(velX0_[i]) + vx);
+        s.posY[i] = posY0_[i] + 0.5 * dt * (double(velY0_[i]) + vy);
+        s.posZ[i] = posZ0_[i] + 0.5 * dt * (double(velZ0_[i]) + vz);
+        s.velX[i] = vx, s.velY[i] = vy, s.velZ[i] = vz;
+    }
+    if (const std::ptrdiff_t bad = firstNonFinite(); bad >= 0) {
+        s.posX = posX0_, s.posY = posY0_, s.posZ = posZ0_;
+        s.velX = velX0_, s.velY = velY0_, s.velZ = velZ0_, s.rhop = rhop0_;
+        throwNonFinite(bad, "corrector");
+    }
+    time_ = endsOnStop ? stopTime : time_ + dt;
+    ++steps_;
+    lastDt_ = dt;
+    nextDt_ = clampToDtMin(std::min(dtPredictor, dtCorrector));
+    excludeParticles({});
+}
+
+void FluidSolver::stepVerlet(double stopTime) {
+    sph::FluidState& s = state_;
+    if (velXM1_.size() != s.size()) {
+        // First step: v^{n-1} = v^n, rho^{n-1} = rho^n.
+        velXM1_ = s.velX, velYM1_ = s.velY, velZM1_ = s.velZ, rhopM1_ = s.rhop;
+    }
+    sortByCells({&velXM1_, &velYM1_, &velZM1_, &rhopM1_}, {});
+    // Verlet uses the limit of this very evaluation (notes §6.2), from the first step on (DtIni
+    // is the symplectic scheme's first step): a larger first step would leave its error in one
+    // of the two leapfrog chains.
+    const double dtVariable = clampToDtMin(evaluate());
+    bool endsOnStop = false;
+    const double dt = shortened(dtVariable, stopTime, endsOnStop);
+
+    const std::ptrdiff_t nb = std::ptrdiff_t(s.nBound);
+    const std::ptrdiff_t n = std::ptrdiff_t(s.size());
+    const bool dbc = params_.boundaryDensity == sph::BoundaryDensity::Dbc;
+    const float rho0 = float(params_.eos.rho0);
+    const float gx = float(gravity_.x()), gy = float(gravity_.y()), gz = float(gravity_.z());
+    ++verletCounter_;
+    const bool firstOrder = verletCounter_ >= options_.verletSteps.value;
+    if (firstOrder)
+        verletCounter_ = 0;
+    // Leapfrog: from n-1 over dt_{n-1} + dt (DualSPHysics: 2 dt, the same while dt is constant;
+    // the sum keeps a constant acceleration exact when dt varies, e.g. the steps shortened to an
+    // output time, and makes the first step, with no n-1, a first-order one). The
+    // resynchronising step: from n over dt.
+    const float span = float(firstOrder ? dt : lastDt_ + dt);
+    const double halfDt2 = 0.5 * dt * dt;
+    const sph::ForceOutput& f = forces_;
+    const std::vector<double> posX0 = s.posX, posY0 = s.posY, posZ0 = s.posZ;
+    const std::vector<float> velX0 = s.velX, velY0 = s.velY, velZ0 = s.velZ, rhop0 = s.rhop;
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const bool fluid = i >= nb;
+        const float rhoFrom = firstOrder ? s.rhop[i] : rhopM1_[i];
+        const float rho = rhoFrom + span * f.arhop[i];
+        rhopM1_[i] = s.rhop[i];
+        if (!fluid) {
+            if (dbc)
+                s.rhop[i] = std::max(rho0, rho);
+            continue;
+        }
+        s.rhop[i] = rho;
+        const float ax = f.aceX[i] + gx, ay = f.aceY[i] + gy, az = f.aceZ[i] + gz;
+        s.posX[i] += dt * s.velX[i] + halfDt2 * ax;
+        s.posY[i] += dt * s.velY[i] + halfDt2 * ay;
+        s.posZ[i] += dt * s.velZ[i] + halfDt2 * az;
+        const float vx = (firstOrder ? s.velX[i] : velXM1_[i]) + span * ax;
+        const float vy = (firstOrder ? s.velY[i] : velYM1_[i]) + span * ay;
+        const float vz = (firstOrder ? s.velZ[i] : velZM1_[i]) + span * az;
+        velXM1_[i] = s.velX[i], velYM1_[i] = s.velY[i], velZM1_[i] = s.velZ[i];
+        s.velX[i] = vx, s.velY[i] = vy, s.velZ[i] = vz;
+    }
+    if (const std::ptrdiff_t bad = firstNonFinite(); bad >= 0) {
+        s.posX = posX0, s.posY = posY0, s.posZ = posZ0;
+        s.velX = velX0, s.velY = velY0, s.velZ = velZ0, s.rhop = rhop0;
+        throwNonFinite(bad, "verlet update");
+    }
+    time_ = endsOnStop ? stopTime : time_ + dt;
+    ++steps_;
+    lastDt_ = dt;
+    excludeParticles({&velXM1_, &velYM1_, &velZM1_, &rhopM1_});
+}
+
+void FluidSolver::excludeParticles(std::vector<std::vector<float>*> extra) {
+    sph::FluidState& s = state_;
+    const bool densityCheck = options_.rhopOutMin.value < options_.rhopOutMax.value;
+    const float rhoMin = float(options_.rhopOutMin.value);
+    const float rhoMax = float(options_.rhopOutMax.value);
+    const bool is2D = params_.dim == 2;
+    const std::size_t n = s.size();
+    std::size_t kept = s.nBound;
+    const bool sps = !s.spsTauOverRho2.empty();
+    sph::SymTensorArrays& t = s.spsTauOverRho2;
+    for (std::size_t i = s.nBound; i < n; ++i) {
+        const bool outside = s.posX[i] < domainMin_.x() || s.posX[i] > domainMax_.x() ||
+                             s.posZ[i] < domainMin_.z() || s.posZ[i] > domainMax_.z() ||
+                             (!is2D && (s.posY[i] < domainMin_.y() || s.posY[i] > domainMax_.y()));
+        bool exclude = true;
+        ExclusionReason reason = ExclusionReason::Position;
+        if (outside)
+            reason = ExclusionReason::Position;
+        else if (densityCheck && s.rhop[i] < rhoMin)
+            reason = ExclusionReason::DensityLow;
+        else if (densityCheck && s.rhop[i] > rhoMax)
+            reason = ExclusionReason::DensityHigh;
+        else
+            exclude = false;
+        if (exclude) {
+            excluded_.add(reason);
+            if (excludedLastStep_.size() < kMaxListedExclusions)
+                excludedLastStep_.push_back({s.id[i], reason, time_});
+            continue;
+        }
+        if (kept != i) {
+            s.posX[kept] = s.posX[i], s.posY[kept] = s.posY[i], s.posZ[kept] = s.posZ[i];
+            s.velX[kept] = s.velX[i], s.velY[kept] = s.velY[i], s.velZ[kept] = s.velZ[i];
+            s.rhop[kept] = s.rhop[i], s.mass[kept] = s.mass[i];
+            s.type[kept] = s.type[i], s.id[kept] = s.id[i];
+            if (sps) {
+                for (std::vector<float>* v : {&t.xx, &t.xy, &t.xz, &t.yy, &t.yz, &t.zz})
+                    (*v)[kept] = (*v)[i];
+            }
+            for (std::vector<float>* v : extra)
+                (*v)[kept] = (*v)[i];
+        }
+        ++kept;
+    }
+    if (kept == n)
+        return;
+    s.resize(kept);
+    if (sps)
+        t.xx.resize(kept), t.xy.resize(kept), t.xz.resize(kept), t.yy.resize(kept),
+            t.yz.resize(kept), t.zz.resize(kept);
+    for (std::vector<float>* v : extra)
+        v->resize(kept);
+    const double fraction =
+        initialFluid_ > 0 ? double(excluded_.total()) / double(initialFluid_) : 0.0;
+    if (fraction > options_.partsOutMax.value) {
+        std::ostringstream m;
+        m << "t = " << time_ << " s: " << excluded_.total() << " of " << initialFluid_
+          << " fluid particles excluded (position " << excluded_.position << ", density below "
+          << "RhopOutMin " << excluded_.densityLow << ", above RhopOutMax " << excluded_.densityHigh
+          << "), more than PartsOutMax = " << options_.partsOutMax.value
+          << ". Particles leaving through walls point to too few boundary layers or too large a "
+             "time step (CFLnumber); leaving the top of the domain to a <simulationdomain> that "
+             "is too small; density exclusions to a too large time step or a too small "
+             "[RhopOutMin, RhopOutMax]";
+        throw InstabilityError(m.str());
+    }
+}
+
+}  // namespace blocksph::solver

@@ -1,0 +1,153 @@
+#pragma once
+// The time loop of a fluid-only run (fluid particles and fixed boundaries, no floating bodies):
+// WCSPH forces from sph::computeForces, integrated with DualSPHysics's symplectic
+// predictor-corrector (StepAlgorithm 2, reference notes §6.1) or Verlet scheme (StepAlgorithm 1,
+// notes §6.2), variable time step (notes §6.3), DBC or Shepard boundary density (notes §5.1,
+// §5.3), and the exclusion of fluid particles that leave the domain or the density range
+// (notes §4).
+//
+// Symplectic step from state n with dt (dt = the smaller of the two limits of the previous step):
+//   predictor  sort by cells, forces at n; fluid r += dt/2 v, v += dt/2 (a + g), rho += dt/2 D;
+//              DBC boundary rho = max(rho0, rho + dt/2 D);
+//   corrector  sort by cells, forces at n+1/2; eps = -(D/rho) dt, rho = rho^n (2 - eps)/(2 + eps)
+//              (boundary: clamped >= rho0); v = v^n + dt (a + g); r = r^n + dt (v^n + v)/2.
+// Verlet step: sort, forces at n, dt from them; r += dt v + dt^2/2 (a + g),
+//   v = v^{n-1} + (dt_{n-1} + dt) (a + g), rho = rho^{n-1} + (dt_{n-1} + dt) D (DualSPHysics
+//   writes 2 dt: equal for a constant dt, exact for a constant acceleration when dt varies);
+//   every VerletSteps-th step the first
+//   order update v = v^n + dt (a + g), rho = rho^n + dt D instead (it resynchronises the two
+//   leapfrog chains).
+// With the Shepard boundary density (Boundary 2) the boundary densities are recomputed from the
+// fluid before every force evaluation instead of being integrated.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "casedef/CaseDef.h"
+#include "solver/DemSolver.h"
+#include "solver/RunOptions.h"
+#include "solver/Setup.h"
+#include "sph/CellList.h"
+#include "sph/Forces.h"
+
+namespace blocksph::solver {
+
+/// DualSPHysics's `StepAlgorithm` codes (notes §6).
+enum class StepAlgorithm { Verlet = 1, Symplectic = 2 };
+const char* toString(StepAlgorithm a);
+
+/// The fluid parameters of a case, each with where its value came from.
+struct FluidOptions {
+    /// Symplectic unless the case says otherwise (DualSPHysics's code default is Verlet, but its
+    /// examples and documentation use and recommend the symplectic scheme, notes §6).
+    Option<StepAlgorithm> stepAlgorithm{StepAlgorithm::Symplectic};
+    Option<int> verletSteps{40};
+    Option<sph::KernelKind> kernel{sph::KernelKind::Wendland};
+    Option<sph::ViscosityKind> viscosity{sph::ViscosityKind::Artificial};
+    Option<double> visco{kDefaultArtificialVisco};  ///< alpha, or nu [m^2/s] when laminar
+    Option<double> viscoBoundFactor{1};
+    Option<sph::BoundaryDensity> boundary{sph::BoundaryDensity::Dbc};
+    Option<sph::DensityDiffusion> densityDiffusion{sph::DensityDiffusion::None};
+    Option<double> densityDiffusionValue{0.1};
+    Option<double> rhopOutMin{700};  ///< kg/m^3; min >= max disables the density check
+    Option<double> rhopOutMax{1300};
+    Option<double> partsOutMax{1};  ///< largest excluded fraction of the initial fluid
+
+    /// DualSPHysics's XML template value of Visco (artificial alpha).
+    static constexpr double kDefaultArtificialVisco = 0.01;
+};
+
+/// The fluid options of a case. Throws InputError for codes out of range, Shifting (not in the
+/// fluid path yet), VerletSteps < 1 or PartsOutMax outside [0, 1].
+FluidOptions resolveFluidOptions(const casedef::CaseDef& c);
+
+/// The force parameters of a run (constants of the resolved case + fluid options).
+sph::ForceParams makeForceParams(const Run& run, const FluidOptions& o);
+
+/// Why a fluid particle was excluded (notes §4).
+enum class ExclusionReason { Position = 0, DensityLow = 1, DensityHigh = 2 };
+const char* toString(ExclusionReason r);
+
+struct ExclusionCounts {
+    std::int64_t position = 0, densityLow = 0, densityHigh = 0;
+    std::int64_t total() const { return position + densityLow + densityHigh; }
+    void add(ExclusionReason r);
+};
+
+/// One excluded particle (for the log).
+struct ExcludedParticle {
+    std::uint32_t id = 0;
+    ExclusionReason reason = ExclusionReason::Position;
+    double time = 0;  ///< s
+};
+
+class FluidSolver {
+  public:
+    /// Throws InputError when initial fluid density lies outside [RhopOutMin, RhopOutMax] (notes
+    /// §4: DualSPHysics aborts) or a fluid particle starts outside the domain.
+    FluidSolver(const Run& run, const FluidOptions& options);
+
+    /// Advances one step, shortened so that it does not go past stopTime (an output time); a
+    /// step that would end within 1 % of a step before stopTime ends on it. Throws
+    /// InstabilityError on NaN/Inf (the state is then the last good one) and when more than
+    /// PartsOutMax of the initial fluid has been excluded (state after the exclusion).
+    void step(double stopTime);
+
+    double time() const { return time_; }
+    std::int64_t steps() const { return steps_; }
+    double lastDt() const { return lastDt_; }
+    /// Steps whose dt was raised to DtMin ("N DTs adjusted to DtMin", notes §6.3).
+    std::int64_t dtAdjustedToMin() const { return dtAdjusted_; }
+    const ExclusionCounts& excluded() const { return excluded_; }
+    /// Particles excluded by the last step (cleared at the start of every step).
+    const std::vector<ExcludedParticle>& excludedLastStep() const { return excludedLastStep_; }
+    std::size_t initialFluidCount() const { return initialFluid_; }
+    /// The particle state, sorted by cell (boundary block first, then fluid). Ids are the
+    /// generation indices: run.particles.mk[id] is a particle's mk.
+    const sph::FluidState& state() const { return state_; }
+    const sph::ForceParams& forceParams() const { return params_; }
+    const FluidOptions& options() const { return options_; }
+
+  private:
+    void sortByCells(std::vector<std::vector<float>*> floats,
+                     std::vector<std::vector<double>*> doubles);
+    /// Boundary density (Shepard), forces at the current state; returns the variable dt limit.
+    double evaluate();
+    double clampToDtMin(double dt);
+    void stepSymplectic(double stopTime);
+    void stepVerlet(double stopTime);
+    /// dt shortened so that the step ends on stopTime when it would end within 1 % of a step.
+    double shortened(double dt, double stopTime, bool& endsOnStop) const;
+    /// Index of the first particle with a non-finite position, velocity or density, or -1.
+    std::ptrdiff_t firstNonFinite() const;
+    [[noreturn]] void throwNonFinite(std::ptrdiff_t i, const char* stage) const;
+    /// Removes fluid particles out of the domain or density range, counts them, checks
+    /// PartsOutMax. extra: the caller's own per-particle arrays, compacted the same way.
+    void excludeParticles(std::vector<std::vector<float>*> extra);
+
+    const Run& run_;
+    FluidOptions options_;
+    sph::ForceParams params_;
+    sph::FluidState state_;
+    sph::CellList cells_;
+    sph::ForceOutput forces_;
+    Vec3 gravity_ = Vec3::Zero();
+    Vec3 domainMin_ = Vec3::Zero(), domainMax_ = Vec3::Zero();
+    double h_ = 0, c0_ = 0, cfl_ = 0;
+    // Symplectic: the state n while the step runs.
+    std::vector<double> posX0_, posY0_, posZ0_;
+    std::vector<float> velX0_, velY0_, velZ0_, rhop0_;
+    // Verlet: velocity and density one step back (v^{n-1}, rho^{n-1}).
+    std::vector<float> velXM1_, velYM1_, velZM1_, rhopM1_;
+    int verletCounter_ = 0;
+    std::size_t initialFluid_ = 0;
+    double time_ = 0;
+    double lastDt_ = 0;
+    double nextDt_ = 0;
+    std::int64_t steps_ = 0;
+    std::int64_t dtAdjusted_ = 0;
+    ExclusionCounts excluded_;
+    std::vector<ExcludedParticle> excludedLastStep_;
+};
+
+}  // namespace blocksph::solver
