@@ -2,7 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
+
+// SSE2 is part of every x86-64 target; BLOCKSPH_SCALAR_SELECT forces the portable selection
+// (what other architectures compile), so that it can be tested on x86-64 too.
+#if defined(__SSE2__) && !defined(BLOCKSPH_SCALAR_SELECT)
+#define BLOCKSPH_SSE2_SELECT 1
+#include <emmintrin.h>
+#endif
 
 namespace blocksph::sph {
 
@@ -59,11 +67,17 @@ struct LaminarSpsVisc {
     static constexpr bool kArtificial = false, kLaminar = true, kSps = true;
 };
 
+// Cells per OpenMP work item: cells vary in cost (empty tank regions, surface, walls), so they
+// are dealt out dynamically; a chunk of about one cell row keeps neighbouring cells (which share
+// candidate rows in cache) on one thread. 128 was never slower than 32 in the 2-thread runs of
+// doc/performance.md, 512 and static were (imbalance).
+constexpr int kCellChunk = 128;
+
 // SPS constants (notes §3.2, Dalrymple & Rogers 2006).
 constexpr double kSmagorinsky = 0.12;  // C_s
 constexpr double kBlin = 0.0066;       // C_I
 
-// Neighbour arrays of one block, as raw pointers so the pair loop vectorises.
+// The state's per-particle arrays (both blocks), from which each cell's Candidates are copied.
 struct PairArrays {
     const double* px;
     const double* py;
@@ -72,7 +86,6 @@ struct PairArrays {
     const float* vy;
     const float* vz;
     const float* rho;
-    const float* mass;
     const float* vol;
     const float* pressTerm;
     const float* rhoFactor;
@@ -97,129 +110,313 @@ struct PairConstants {
     float hydroC1 = 0, hydroC2 = 0, hydroC3 = 0;
 };
 
-// The state of the particle a whose sums are being gathered.
+// The state of the particle a whose sums are being gathered; position relative to the centre of
+// its cell (see Candidates).
 struct Centre {
-    double x, y, z;
+    float x, y, z;
     float vx, vy, vz, rho, pressTerm, rhoFactor, tensile;
     float txx, txy, txz, tyy, tyz, tzz;
 };
 
 struct Sums {
     float ax = 0, ay = 0, az = 0;
-    float cont = 0;        // sum V_b v_ab.gradW
-    float ddt = 0;         // sum V_b (rho^D_a - rho^D_b) r.gradW / (r^2+eta^2)
-    float nu = 0;          // max v_ab.r_ab/(r^2+eta^2)
-    float neighbours = 0;  // pairs within 2h
+    float cont = 0;  // sum V_b v_ab.gradW
+    float ddt = 0;   // sum w_b V_b (rho^D_a - rho^D_b) r.gradW / (r^2+eta^2), w_b: block weight
+    float nu = 0;    // max v_ab.r_ab/(r^2+eta^2)
     float gxx = 0, gxy = 0, gxz = 0, gyy = 0, gyz = 0, gzz = 0;  // velocity gradient, symmetrised
 };
 
-Centre centreOf(const PairArrays& a, std::size_t i, bool sps) {
+// The centre of a cell of the grid: the origin of the float positions of its candidates.
+struct CellCentre {
+    double x, y, z;
+};
+CellCentre cellCentre(const CellGrid& g, std::size_t c) {
+    const std::size_t ix = c % g.rowStride();
+    const std::size_t iy = (c / g.rowStride()) % std::size_t(g.ny);
+    const std::size_t iz = c / g.layerStride();
+    constexpr double kHalf = 0.5;
+    return CellCentre{g.originX + (double(ix) + kHalf) * g.cellSize,
+                      g.dim == 3 ? g.originY + (double(iy) + kHalf) * g.cellSize : 0.0,
+                      g.originZ + (double(iz) + kHalf) * g.cellSize};
+}
+
+// The candidate neighbours of one cell: every particle of its 3 (2D) or 9 (3D) neighbour row
+// ranges, copied once per cell (and reused by its ~8 (2D) particles) into float arrays.
+// Positions are relative to the cell centre, so they are at most 3h in magnitude and float keeps
+// them to ~1e-7 of h: the distance test and the pair terms run in float without the double
+// subtraction per pair (DESIGN.md "Positions in double": the absolute positions stay double).
+// Fluid candidates come first, then boundary ones, each block padded to a multiple of
+// kSelectWidth with far-away slots that are never within 2h (the selection works in groups).
+struct Candidates {
+    static constexpr int kSelectWidth = 4;    // candidates per selection step (one SSE register)
+    static constexpr float kFarAway = 1e15f;  // m: r^2 ~ 1e30 stays finite in float
+
+    std::vector<float> x, y, z, vx, vy, vz, rho, vol, pressTerm, rhoFactor, tensile;
+    std::vector<float> txx, txy, txz, tyy, tyz, tzz;
+    std::vector<std::int32_t> near;  // of one particle a: the candidates within 2h
+    int count = 0;
+
+    /// Room for `n` candidates in two padded blocks (and the selection's overshoot).
+    void reserve(std::size_t n) {
+        const std::size_t needed = n + 3 * std::size_t(kSelectWidth);
+        if (x.size() >= needed) {
+            return;
+        }
+        for (std::vector<float>* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &vol, &pressTerm, &rhoFactor,
+                                      &tensile, &txx, &txy, &txz, &tyy, &tyz, &tzz}) {
+            v->resize(needed);
+        }
+        near.resize(needed);
+    }
+    /// Ends a block: far-away slots up to the next multiple of kSelectWidth.
+    void pad() {
+        for (; count % kSelectWidth != 0; ++count) {
+            x[count] = y[count] = z[count] = kFarAway;
+        }
+    }
+};
+
+template <int Dim, class Kern, class Visc>
+void appendCandidates(const PairArrays& arr, IndexRange range, const CellCentre& centre,
+                      Candidates& c) {
+    // Restrict pointers offset to the range and the slot: a plain copy loop the compiler
+    // vectorises (through the vectors' members it would assume aliasing and copy one by one).
+    const int n = int(range.end - range.begin);
+    const std::size_t j0 = range.begin, k0 = std::size_t(c.count);
+    const double* __restrict px = arr.px + j0;
+    const double* __restrict py = arr.py + j0;
+    const double* __restrict pz = arr.pz + j0;
+    const float* __restrict vx = arr.vx + j0;
+    const float* __restrict vy = arr.vy + j0;
+    const float* __restrict vz = arr.vz + j0;
+    const float* __restrict rho = arr.rho + j0;
+    const float* __restrict vol = arr.vol + j0;
+    const float* __restrict pressTerm = arr.pressTerm + j0;
+    const float* __restrict rhoFactor = arr.rhoFactor + j0;
+    float* __restrict cx = c.x.data() + k0;
+    float* __restrict cy = c.y.data() + k0;
+    float* __restrict cz = c.z.data() + k0;
+    float* __restrict cvx = c.vx.data() + k0;
+    float* __restrict cvy = c.vy.data() + k0;
+    float* __restrict cvz = c.vz.data() + k0;
+    float* __restrict crho = c.rho.data() + k0;
+    float* __restrict cvol = c.vol.data() + k0;
+    float* __restrict cpress = c.pressTerm.data() + k0;
+    float* __restrict crf = c.rhoFactor.data() + k0;
+    const double ox = centre.x, oy = centre.y, oz = centre.z;
+#pragma omp simd
+    for (int j = 0; j < n; ++j) {
+        cx[j] = float(px[j] - ox);
+        cz[j] = float(pz[j] - oz);
+        cvx[j] = vx[j];
+        cvz[j] = vz[j];
+        if constexpr (Dim == 3) {
+            cy[j] = float(py[j] - oy);
+            cvy[j] = vy[j];
+        }
+        crho[j] = rho[j];
+        cvol[j] = vol[j];
+        cpress[j] = pressTerm[j];
+        crf[j] = rhoFactor[j];
+    }
+    if constexpr (Kern::hasTensileCorrection) {
+        std::copy(arr.tensile + j0, arr.tensile + j0 + n, c.tensile.data() + k0);
+    }
+    if constexpr (Visc::kSps) {
+        std::copy(arr.txx + j0, arr.txx + j0 + n, c.txx.data() + k0);
+        std::copy(arr.txz + j0, arr.txz + j0 + n, c.txz.data() + k0);
+        std::copy(arr.tzz + j0, arr.tzz + j0 + n, c.tzz.data() + k0);
+        if constexpr (Dim == 3) {
+            std::copy(arr.txy + j0, arr.txy + j0 + n, c.txy.data() + k0);
+            std::copy(arr.tyy + j0, arr.tyy + j0 + n, c.tyy.data() + k0);
+            std::copy(arr.tyz + j0, arr.tyz + j0 + n, c.tyz.data() + k0);
+        }
+    }
+    c.count += n;
+}
+
+template <int Dim, class Kern, class Visc>
+Centre centreOf(const PairArrays& a, std::size_t i, const CellCentre& cc) {
     Centre c{};
-    c.x = a.px[i], c.y = a.py[i], c.z = a.pz[i];
-    c.vx = a.vx[i], c.vy = a.vy[i], c.vz = a.vz[i];
+    c.x = float(a.px[i] - cc.x), c.z = float(a.pz[i] - cc.z);
+    c.y = Dim == 3 ? float(a.py[i] - cc.y) : 0.0f;
+    c.vx = a.vx[i], c.vy = Dim == 3 ? a.vy[i] : 0.0f, c.vz = a.vz[i];
     c.rho = a.rho[i], c.pressTerm = a.pressTerm[i], c.rhoFactor = a.rhoFactor[i];
-    c.tensile = a.tensile ? a.tensile[i] : 0.0f;
-    if (sps) {
-        c.txx = a.txx[i], c.txy = a.txy[i], c.txz = a.txz[i];
-        c.tyy = a.tyy[i], c.tyz = a.tyz[i], c.tzz = a.tzz[i];
+    c.tensile = Kern::hasTensileCorrection ? a.tensile[i] : 0.0f;
+    if constexpr (Visc::kSps) {
+        c.txx = a.txx[i], c.txz = a.txz[i], c.tzz = a.tzz[i];
+        if constexpr (Dim == 3) {
+            c.txy = a.txy[i], c.tyy = a.tyy[i], c.tyz = a.tyz[i];
+        }
     }
     return c;
 }
 
-// Sums over the candidate neighbours [begin, end) of one cell row. Every candidate is evaluated
-// and the kernel's clamp zeroes those beyond 2h, so the loop has no branch and vectorises.
-template <int Dim, class Kern, class Visc, bool Momentum>
-inline __attribute__((always_inline)) void accumulate(const Kern& kern, const PairArrays& arr,
-                                                      const PairConstants& k, const Centre& a,
-                                                      std::uint32_t begin, std::uint32_t end,
-                                                      Sums& s) {
-    if (begin == end) {
-        return;  // empty rows (most boundary rows): skip the reduction set-up
+// Which lanes of a group of four passed the distance test, as the slot offsets to store
+// (left-packed) and their number: the selection compacts a group with one table look-up.
+struct LanePackTable {
+    alignas(16) std::int32_t offsets[16][4] = {};
+    int count[16] = {};
+    constexpr LanePackTable() {
+        for (int mask = 0; mask < 16; ++mask) {
+            for (int lane = 0; lane < 4; ++lane) {
+                if (mask & (1 << lane)) {
+                    offsets[mask][count[mask]++] = lane;
+                }
+            }
+        }
     }
-    // Local restrict copies: the loop's reduction temporaries must not look like aliases of the
-    // arrays, or the compiler reloads every pointer per pair and does not vectorise.
-    const double* __restrict px = arr.px + begin;
-    const double* __restrict py = arr.py + begin;
-    const double* __restrict pz = arr.pz + begin;
-    const float* __restrict vx = arr.vx + begin;
-    const float* __restrict vy = arr.vy + begin;
-    const float* __restrict vz = arr.vz + begin;
-    const float* __restrict rho = arr.rho + begin;
-    const float* __restrict mass = arr.mass + begin;
-    const float* __restrict vol = arr.vol + begin;
-    const float* __restrict pressTerm = arr.pressTerm + begin;
-    const float* __restrict rhoFactor = arr.rhoFactor + begin;
-    const float* __restrict tensile = arr.tensile ? arr.tensile + begin : nullptr;
-    const float* __restrict ptxx = arr.txx ? arr.txx + begin : nullptr;
-    const float* __restrict ptxy = arr.txy ? arr.txy + begin : nullptr;
-    const float* __restrict ptxz = arr.txz ? arr.txz + begin : nullptr;
-    const float* __restrict ptyy = arr.tyy ? arr.tyy + begin : nullptr;
-    const float* __restrict ptyz = arr.tyz ? arr.tyz + begin : nullptr;
-    const float* __restrict ptzz = arr.tzz ? arr.tzz + begin : nullptr;
+};
+constexpr LanePackTable kLanePack{};
+
+// First pass: appends to c.near (from position `found`) the candidates [begin, end) within 2h
+// of a, and returns the new count; begin and end are multiples of kSelectWidth (padded blocks).
+// About 35 % of the candidates are neighbours, in no predictable pattern, so the selection has
+// no data-dependent branch: with SSE2, four distance tests give a 4-bit mask whose table entry
+// is stored as four slot numbers at once (the count advances by the number of hits); without
+// SSE2, a scalar loop always writes the slot and advances by the comparison.
+template <int Dim>
+int selectNeighbours(Candidates& c, const Centre& a, float kernelSize2, int begin, int end,
+                     int found) {
+    const float* __restrict x = c.x.data();
+    const float* __restrict y = c.y.data();
+    const float* __restrict z = c.z.data();
+    std::int32_t* __restrict near = c.near.data();
+#if defined(BLOCKSPH_SSE2_SELECT)
+    static_assert(Candidates::kSelectWidth == 4, "one SSE register of floats per group");
+    const __m128 axv = _mm_set1_ps(a.x), ayv = _mm_set1_ps(a.y), azv = _mm_set1_ps(a.z);
+    const __m128 limit = _mm_set1_ps(kernelSize2);
+    for (int k = begin; k < end; k += 4) {
+        const __m128 dx = _mm_sub_ps(axv, _mm_loadu_ps(x + k));
+        const __m128 dz = _mm_sub_ps(azv, _mm_loadu_ps(z + k));
+        // The same operation order as the pair loop's r^2 (2D: dx^2 + dz^2).
+        __m128 r2 = _mm_mul_ps(dx, dx);
+        if constexpr (Dim == 3) {
+            const __m128 dy = _mm_sub_ps(ayv, _mm_loadu_ps(y + k));
+            r2 = _mm_add_ps(r2, _mm_mul_ps(dy, dy));
+        }
+        r2 = _mm_add_ps(r2, _mm_mul_ps(dz, dz));
+        const int mask = _mm_movemask_ps(_mm_cmple_ps(r2, limit));
+        const __m128i lanes =
+            _mm_load_si128(reinterpret_cast<const __m128i*>(kLanePack.offsets[mask]));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(near + found),
+                         _mm_add_epi32(lanes, _mm_set1_epi32(k)));
+        found += kLanePack.count[mask];
+    }
+#else
+    for (int k = begin; k < end; ++k) {
+        const float dx = a.x - x[k], dz = a.z - z[k];
+        const float dy = Dim == 3 ? a.y - y[k] : 0.0f;
+        const float r2 = Dim == 3 ? dx * dx + dy * dy + dz * dz : dx * dx + dz * dz;
+        near[found] = k;
+        found += r2 <= kernelSize2 ? 1 : 0;
+    }
+#endif
+    return found;
+}
+
+// The constants that depend on the block of the neighbours b (fluid or boundary).
+struct BlockConstants {
+    float viscCoef = 0;   // artViscCoef (times viscoBoundFactor for boundary neighbours)
+    float ddtWeight = 1;  // 1 for fluid neighbours, Setup::ddtBoundWeight for boundary ones
+};
+
+// Second pass: the pair terms over the `count` neighbours in c.near, a dense loop (every pair
+// is within 2h) that the compiler vectorises with gathered loads from the cell's candidates.
+template <int Dim, class Kern, class Visc, bool Momentum>
+void pairSums(const Kern& kern, const Candidates& c, const PairConstants& k, const Centre& a,
+              const BlockConstants& block, int begin, int end, Sums& s) {
+    if (begin == end) {
+        return;  // most particles have no boundary neighbour: skip the reduction set-up
+    }
+    const std::int32_t* __restrict near = c.near.data() + begin;
+    const int count = end - begin;
+    const float viscCoef = block.viscCoef, ddtWeight = block.ddtWeight;
+    const float* __restrict px = c.x.data();
+    const float* __restrict py = c.y.data();
+    const float* __restrict pz = c.z.data();
+    const float* __restrict vx = c.vx.data();
+    const float* __restrict vy = c.vy.data();
+    const float* __restrict vz = c.vz.data();
+    const float* __restrict rho = c.rho.data();
+    const float* __restrict vol = c.vol.data();
+    const float* __restrict pressTerm = c.pressTerm.data();
+    const float* __restrict rhoFactor = c.rhoFactor.data();
+    const float* __restrict tensile = c.tensile.data();
+    const float* __restrict ptxx = c.txx.data();
+    const float* __restrict ptxy = c.txy.data();
+    const float* __restrict ptxz = c.txz.data();
+    const float* __restrict ptyy = c.tyy.data();
+    const float* __restrict ptyz = c.tyz.data();
+    const float* __restrict ptzz = c.tzz.data();
     const Kern kl = kern;
     const PairConstants kc = k;
-    float ax = 0, ay = 0, az = 0, cont = 0, ddt = 0, nu = s.nu, nb = 0;
+    float ax = 0, ay = 0, az = 0, cont = 0, ddt = 0, nu = 0;
     float gxx = 0, gxy = 0, gxz = 0, gyy = 0, gyz = 0, gzz = 0;
-    // Pointers start at `begin` and the count is a signed int: the simplest loop the
-    // vectoriser can take (no unsigned wrap-around to version for).
-    const int count = int(end - begin);
-#pragma omp simd reduction(+ : ax, ay, az, cont, ddt, nb, gxx, gxy, gxz, gyy, gyz, gzz) \
+#pragma omp simd reduction(+ : ax, ay, az, cont, ddt, gxx, gxy, gxz, gyy, gyz, gzz) \
     reduction(max : nu)
     for (int j = 0; j < count; ++j) {
-        // Relative position in double, then float (DESIGN.md "Positions in double").
-        const float dx = float(a.x - px[j]);
-        const float dy = Dim == 3 ? float(a.y - py[j]) : 0.0f;
-        const float dz = float(a.z - pz[j]);
-        const float r2 = dx * dx + dy * dy + dz * dz;
+        const int b = near[j];
+        const float dx = a.x - px[b];
+        const float dy = Dim == 3 ? a.y - py[b] : 0.0f;
+        const float dz = a.z - pz[b];
+        // 2D: no y terms at all (x + 0 cannot be folded away under IEEE signed zeros).
+        const float r2 = Dim == 3 ? dx * dx + dy * dy + dz * dz : dx * dx + dz * dz;
         const float r = std::sqrt(r2);
-        const float fac = kl.f(r);  // 0 beyond 2h
-        const float dvx = a.vx - vx[j];
-        const float dvy = Dim == 3 ? a.vy - vy[j] : 0.0f;
-        const float dvz = a.vz - vz[j];
-        const float vr = dvx * dx + dvy * dy + dvz * dz;
-        const float invR2 = 1.0f / (r2 + kc.eta2);
-        // A select between constants only: selecting between computed values would need
-        // -fno-trapping-math for the loop to be if-converted and vectorised.
-        const float inside = r2 <= kc.kernelSize2 ? 1.0f : 0.0f;
-        nu = std::max(nu, inside * vr * invR2);
-        nb += inside;
-        const float volB = vol[j];
+        const float fac = kl.f(r);
+        const float dvx = a.vx - vx[b];
+        const float dvy = Dim == 3 ? a.vy - vy[b] : 0.0f;
+        const float dvz = a.vz - vz[b];
+        const float vr = Dim == 3 ? dvx * dx + dvy * dy + dvz * dz : dvx * dx + dvz * dz;
+        const float volB = vol[b], rhoB = rho[b];
+        // One division per pair: 1/((r^2+eta^2)(rho_a+rho_b)) is what the viscosities need, and
+        // times (rho_a+rho_b) it gives 1/(r^2+eta^2).
+        const float rhoSum = a.rho + rhoB;
+        const float invR2RhoSum = 1.0f / ((r2 + kc.eta2) * rhoSum);
+        const float invR2 = invR2RhoSum * rhoSum;
+        nu = std::max(nu, vr * invR2);
         // Continuity (notes §2.1): rho_a sum V_b v_ab.gradW; rho_a is applied by the caller.
         cont += volB * fac * vr;
-        // Density diffusion (notes §2.2-2.3): (rho_a - rho_b) + rho^H_ba.
+        // Density diffusion (notes §2.2-2.3): (rho_a - rho_b) + rho^H_ba, weighted per block.
         const float x = kc.ddtgz * dz;
         const float rhoH = x * (kc.hydroC1 + x * (kc.hydroC2 + x * kc.hydroC3));
-        ddt += volB * (a.rho - rho[j] + rhoH) * fac * r2 * invR2;
+        ddt += ddtWeight * volB * (a.rho - rhoB + rhoH) * fac * r2 * invR2;
         if constexpr (Momentum) {
+            // m_b = V_b rho_b (to an ulp): one gathered array fewer than loading the mass.
+            const float massB = volB * rhoB;
             // Pressure (notes §3): Xa Yb + Xb Ya gives either form (see Scratch).
-            float p = a.pressTerm * rhoFactor[j] + pressTerm[j] * a.rhoFactor;
+            float p = a.pressTerm * rhoFactor[b] + pressTerm[b] * a.rhoFactor;
             if constexpr (Kern::hasTensileCorrection) {
                 float f2 = kl.tensileRatio(r);
                 f2 *= f2;
-                p += f2 * f2 * (a.tensile + tensile[j]);
+                p += f2 * f2 * (a.tensile + tensile[b]);
             }
             if constexpr (Visc::kArtificial) {
-                p += kc.artViscCoef * std::min(vr, 0.0f) * invR2 / (a.rho + rho[j]);
+                p += viscCoef * std::min(vr, 0.0f) * invR2RhoSum;
             }
-            const float mp = mass[j] * p * fac;
+            const float mp = massB * p * fac;
             ax -= mp * dx;
-            ay -= mp * dy;
             az -= mp * dz;
+            if constexpr (Dim == 3) {
+                ay -= mp * dy;
+            }
             if constexpr (Visc::kLaminar) {
                 // Lo & Shao (notes §3.2): m_b 4 nu0 r.gradW / ((rho_a+rho_b)(r^2+eta^2)) v_ab.
-                const float l = mass[j] * kc.laminarCoef * fac * r2 * invR2 / (a.rho + rho[j]);
+                const float l = massB * kc.laminarCoef * fac * r2 * invR2RhoSum;
                 ax += l * dvx;
-                ay += l * dvy;
                 az += l * dvz;
+                if constexpr (Dim == 3) {
+                    ay += l * dvy;
+                }
             }
             if constexpr (Visc::kSps) {
                 const float frx = fac * dx, fry = fac * dy, frz = fac * dz;
-                const float txx = a.txx + ptxx[j], txz = a.txz + ptxz[j];
-                const float tzz = a.tzz + ptzz[j];
-                const float mb = mass[j];
+                const float txx = a.txx + ptxx[b], txz = a.txz + ptxz[b];
+                const float tzz = a.tzz + ptzz[b];
+                const float mb = massB;
                 if constexpr (Dim == 3) {
-                    const float txy = a.txy + ptxy[j], tyy = a.tyy + ptyy[j];
-                    const float tyz = a.tyz + ptyz[j];
+                    const float txy = a.txy + ptxy[b], tyy = a.tyy + ptyy[b];
+                    const float tyz = a.tyz + ptyz[b];
                     ax += mb * (txx * frx + txy * fry + txz * frz);
                     ay += mb * (txy * frx + tyy * fry + tyz * frz);
                     az += mb * (txz * frx + tyz * fry + tzz * frz);
@@ -237,8 +434,7 @@ inline __attribute__((always_inline)) void accumulate(const Kern& kern, const Pa
             }
         }
     }
-    s.ax += ax, s.ay += ay, s.az += az;
-    s.cont += cont, s.ddt += ddt, s.nu = nu, s.neighbours += nb;
+    s.ax += ax, s.ay += ay, s.az += az, s.cont += cont, s.ddt += ddt, s.nu = std::max(s.nu, nu);
     s.gxx += gxx, s.gxy += gxy, s.gxz += gxz, s.gyy += gyy, s.gyz += gyz, s.gzz += gzz;
 }
 
@@ -283,76 +479,106 @@ void interact(const FluidState& state, const CellList& cells, const Kern& kern, 
     const std::vector<std::uint32_t>& bFluid = cells.beginFluid();
     const std::vector<std::uint32_t>& bBound = cells.beginBound();
     const PairArrays& arr = st.arrays;
+    const PairConstants& kf = st.fluidNeighbour;
+    const float kernelSize2 = kf.kernelSize2;
+    constexpr float kFullWeight = 1;
+    // Fluid-fluid, fluid-boundary and boundary-fluid pairs (notes §3.1: viscoBoundFactor).
+    const BlockConstants fluidFluid{st.fluidNeighbour.artViscCoef, kFullWeight};
+    const BlockConstants fluidBoundary{st.boundNeighbour.artViscCoef, st.ddtBoundWeight};
+    const BlockConstants boundaryFluid{st.boundNeighbour.artViscCoef, kFullWeight};
     float ace2Max = 0, nuMax = 0;
 #pragma omp parallel reduction(max : ace2Max, nuMax)
     {
         IndexRange fluidRanges[CellList::kMaxRanges], boundRanges[CellList::kMaxRanges];
+        Candidates cand;
+        auto candidateCount = [](const IndexRange* ranges, int n) {
+            std::size_t total = 0;
+            for (int r = 0; r < n; ++r) {
+                total += ranges[r].end - ranges[r].begin;
+            }
+            return total;
+        };
         // Fluid particles: momentum, continuity, diffusion over fluid and boundary neighbours.
-#pragma omp for schedule(dynamic, 64) nowait
+#pragma omp for schedule(dynamic, kCellChunk) nowait
         for (std::ptrdiff_t c = 0; c < cellCount; ++c) {
             if (bFluid[c] == bFluid[c + 1]) {
                 continue;
             }
             const int nr = cells.neighbourRanges(std::size_t(c), bFluid, fluidRanges);
             cells.neighbourRanges(std::size_t(c), bBound, boundRanges);
+            const CellCentre centre = cellCentre(grid, std::size_t(c));
+            cand.reserve(candidateCount(fluidRanges, nr) + candidateCount(boundRanges, nr));
+            cand.count = 0;
+            for (int r = 0; r < nr; ++r) {
+                appendCandidates<Dim, Kern, Visc>(arr, fluidRanges[r], centre, cand);
+            }
+            cand.pad();
+            const int fluidCandidates = cand.count;
+            for (int r = 0; r < nr; ++r) {
+                appendCandidates<Dim, Kern, Visc>(arr, boundRanges[r], centre, cand);
+            }
+            cand.pad();
             for (std::uint32_t i = bFluid[c]; i < bFluid[c + 1]; ++i) {
-                const Centre a = centreOf(arr, i, Visc::kSps);
-                Sums fs, bs;
-                for (int r = 0; r < nr; ++r) {
-                    accumulate<Dim, Kern, Visc, true>(kern, arr, st.fluidNeighbour, a,
-                                                      fluidRanges[r].begin, fluidRanges[r].end, fs);
-                }
-                bs.nu = fs.nu;
-                for (int r = 0; r < nr; ++r) {
-                    accumulate<Dim, Kern, Visc, true>(kern, arr, st.boundNeighbour, a,
-                                                      boundRanges[r].begin, boundRanges[r].end, bs);
-                }
-                const bool ddtOff = st.ddtOffNearBoundary && bs.neighbours > 0;
-                const float ddt = ddtOff ? 0.0f : fs.ddt + st.ddtBoundWeight * bs.ddt;
-                out.arhop[i] = a.rho * (fs.cont + bs.cont) + st.ddtCoef * ddt;
-                const float ax = fs.ax + bs.ax, ay = Dim == 3 ? fs.ay + bs.ay : 0.0f;
-                const float az = fs.az + bs.az;
-                out.aceX[i] = ax, out.aceY[i] = ay, out.aceZ[i] = az;
-                ace2Max = std::max(ace2Max, ax * ax + ay * ay + az * az);
-                nuMax = std::max(nuMax, bs.nu);
+                const Centre a = centreOf<Dim, Kern, Visc>(arr, i, centre);
+                const int fluidNeighbours =
+                    selectNeighbours<Dim>(cand, a, kernelSize2, 0, fluidCandidates, 0);
+                const int neighbours = selectNeighbours<Dim>(cand, a, kernelSize2, fluidCandidates,
+                                                             cand.count, fluidNeighbours);
+                Sums s;
+                pairSums<Dim, Kern, Visc, true>(kern, cand, kf, a, fluidFluid, 0, fluidNeighbours,
+                                                s);
+                pairSums<Dim, Kern, Visc, true>(kern, cand, kf, a, fluidBoundary, fluidNeighbours,
+                                                neighbours, s);
+                const bool ddtOff = st.ddtOffNearBoundary && neighbours > fluidNeighbours;
+                out.arhop[i] = a.rho * s.cont + st.ddtCoef * (ddtOff ? 0.0f : s.ddt);
+                const float ay = Dim == 3 ? s.ay : 0.0f;
+                out.aceX[i] = s.ax, out.aceY[i] = ay, out.aceZ[i] = s.az;
+                ace2Max = std::max(ace2Max, s.ax * s.ax + ay * ay + s.az * s.az);
+                nuMax = std::max(nuMax, s.nu);
                 if constexpr (Visc::kSps) {
-                    Sums g = fs;
-                    g.gxx += bs.gxx, g.gxy += bs.gxy, g.gxz += bs.gxz;
-                    g.gyy += bs.gyy, g.gyz += bs.gyz, g.gzz += bs.gzz;
-                    spsStress<Dim>(g, a.rho, st.spsSmag, st.spsBlin, out.spsTauOverRho2, i);
+                    spsStress<Dim>(s, a.rho, st.spsSmag, st.spsBlin, out.spsTauOverRho2, i);
                 }
             }
         }
         // Boundary particles: DBC continuity over fluid neighbours, and optionally the force of
         // the fluid on them (the same pair terms as the fluid sees, negated: Newton's third law).
         if (st.boundaryPass) {
-#pragma omp for schedule(dynamic, 64) nowait
+#pragma omp for schedule(dynamic, kCellChunk) nowait
             for (std::ptrdiff_t c = 0; c < cellCount; ++c) {
                 if (bBound[c] == bBound[c + 1]) {
                     continue;
                 }
                 const int nr = cells.neighbourRanges(std::size_t(c), bFluid, fluidRanges);
+                const std::size_t total = candidateCount(fluidRanges, nr);
+                if (total == 0) {
+                    continue;  // no fluid near: zero rate and force (already zeroed)
+                }
+                const CellCentre centre = cellCentre(grid, std::size_t(c));
+                cand.reserve(total);
+                cand.count = 0;
+                for (int r = 0; r < nr; ++r) {
+                    appendCandidates<Dim, Kern, Visc>(arr, fluidRanges[r], centre, cand);
+                }
+                cand.pad();
                 for (std::uint32_t i = bBound[c]; i < bBound[c + 1]; ++i) {
-                    const Centre a = centreOf(arr, i, Visc::kSps);
-                    Sums s;
+                    const Centre a = centreOf<Dim, Kern, Visc>(arr, i, centre);
+                    const int neighbours =
+                        selectNeighbours<Dim>(cand, a, kernelSize2, 0, cand.count, 0);
                     if (out.boundaryForceX.empty()) {
-                        for (int r = 0; r < nr; ++r) {
-                            accumulate<Dim, Kern, Visc, false>(kern, arr, st.boundNeighbour, a,
-                                                               fluidRanges[r].begin,
-                                                               fluidRanges[r].end, s);
-                        }
+                        Sums s;
+                        pairSums<Dim, Kern, Visc, false>(kern, cand, kf, a, boundaryFluid, 0,
+                                                         neighbours, s);
+                        out.arhop[i] = st.boundaryDbc ? a.rho * s.cont : 0.0f;
                     } else {
-                        for (int r = 0; r < nr; ++r) {
-                            accumulate<Dim, Kern, Visc, true>(kern, arr, st.boundNeighbour, a,
-                                                              fluidRanges[r].begin,
-                                                              fluidRanges[r].end, s);
-                        }
+                        Sums s;
+                        pairSums<Dim, Kern, Visc, true>(kern, cand, kf, a, boundaryFluid, 0,
+                                                        neighbours, s);
                         const float m = state.mass[i];
                         out.boundaryForceX[i] = m * s.ax;
                         out.boundaryForceY[i] = Dim == 3 ? m * s.ay : 0.0f;
                         out.boundaryForceZ[i] = m * s.az;
+                        out.arhop[i] = st.boundaryDbc ? a.rho * s.cont : 0.0f;
                     }
-                    out.arhop[i] = st.boundaryDbc ? a.rho * s.cont : 0.0f;
                 }
             }
         }
@@ -504,13 +730,23 @@ void computeForces(const FluidState& state, const CellList& cells, const ForcePa
     };
 
     Setup st;
-    st.arrays =
-        PairArrays{state.posX.data(),   state.posY.data(),   state.posZ.data(),
-                   state.velX.data(),   state.velY.data(),   state.velZ.data(),
-                   state.rhop.data(),   state.mass.data(),   sc.volume.data(),
-                   sc.pressTerm.data(), sc.rhoFactor.data(), cubic ? sc.tensile.data() : nullptr,
-                   tauPtr(tau.xx),      tauPtr(tau.xy),      tauPtr(tau.xz),
-                   tauPtr(tau.yy),      tauPtr(tau.yz),      tauPtr(tau.zz)};
+    st.arrays = PairArrays{state.posX.data(),
+                           state.posY.data(),
+                           state.posZ.data(),
+                           state.velX.data(),
+                           state.velY.data(),
+                           state.velZ.data(),
+                           state.rhop.data(),
+                           sc.volume.data(),
+                           sc.pressTerm.data(),
+                           sc.rhoFactor.data(),
+                           cubic ? sc.tensile.data() : nullptr,
+                           tauPtr(tau.xx),
+                           tauPtr(tau.xy),
+                           tauPtr(tau.xz),
+                           tauPtr(tau.yy),
+                           tauPtr(tau.yz),
+                           tauPtr(tau.zz)};
     PairConstants k;
     k.kernelSize2 = float(4.0 * p.h * p.h);
     k.eta2 = float(p.eta2());
