@@ -375,6 +375,9 @@ struct ExecutionParameters {
     /// Modified MSDEM damping from the restitution: 1 linear (paper: sqrt(pi^2 + ln^2 e)),
     /// 2 hertz (calibrated so a Hertz impact rebounds with exactly e); BlockSPH key
     int demDamping = 1;
+    /// Modified MSDEM static friction: 1 paper (-F*_tau, eq. 6), 2 contact (the force that holds
+    /// the contact point of a rotating body still); BlockSPH key
+    int demStaticFriction = 1;
     std::optional<double> staticSpeedThreshold;  ///< m/s, default c0/10000; BlockSPH key
     double ftPause = 0;
     double coefDtMin = 0.05;

@@ -121,6 +121,10 @@ const std::map<std::string, ParamSetter>& parameterTable() {
          [](P& p, const I& in) {
              p.demDamping = in.named({"linear", "hertz"}, "1 or linear, 2 or hertz");
          }},
+        {"DemStaticFriction",
+         [](P& p, const I& in) {
+             p.demStaticFriction = in.named({"paper", "contact"}, "1 or paper, 2 or contact");
+         }},
         {"StaticSpeedThreshold",
          [](P& p, const I& in) { p.staticSpeedThreshold = in.positive("a speed > 0 (m/s)"); }},
         {"FtPause", [](P& p, const I& in) { p.ftPause = in.atLeast(0, "a time >= 0 (s)"); }},

@@ -24,6 +24,16 @@ const char* toString(DemModel m);
 enum class NormalSource { Geometric = 1, Estimated = 2 };
 const char* toString(NormalSource s);
 
+/// What the modified model's static friction holds (parameter DemStaticFriction).
+///   Paper    -F*_tau, the contact's share of the tangential non-friction force (paper eq. 6).
+///   Contact  our addition: the constraint force that stops the free tangential acceleration of
+///            the contact point, including the part the body's rotation implies (doc/theory.md
+///            "Static friction on a rotating body"); equals Paper for a body that cannot rotate.
+enum class StaticFrictionMode { Paper = 1, Contact = 2 };
+inline const char* toString(StaticFrictionMode m) {
+    return m == StaticFrictionMode::Contact ? "contact" : "paper";
+}
+
 /// Material of one mk (casedef <property>): Young_Modulus, PoissonRatio,
 /// Restitution_Coefficient, Kfric, Sfric.
 struct Material {
@@ -48,6 +58,8 @@ struct ContactSetup {
     /// restitution coefficient (parameter DemDamping = hertz), instead of the paper's
     /// linear-spring formula with sqrt(pi^2 + ln^2 e) (DemDamping = linear, the default).
     bool calibratedDamping = false;
+    /// Modified model only: the static-friction force (parameter DemStaticFriction).
+    StaticFrictionMode staticFriction = StaticFrictionMode::Paper;
 };
 
 /// The particles as the contact model sees them (arrays of size n; fluid particles are ignored).
@@ -76,6 +88,9 @@ struct BodyView {
     /// Every force on the body other than contact: M g + fluid force + external force (N). The
     /// modified model's static-friction test uses its tangential part (paper eq. 6).
     Vec3 nonContactForce = Vec3::Zero();
+    /// Torque about the centre of those forces: external angular force + fluid torque (N m).
+    /// Used by StaticFrictionMode::Contact only.
+    Vec3 nonContactTorque = Vec3::Zero();
     /// Velocities of the state that these forces will advance, when it is not the evaluation
     /// state: the symplectic corrector evaluates at the predicted state but advances state n
     /// (notes §6.1). The static-friction slip damping (paper eq. 7, first case) acts on the slip

@@ -283,6 +283,62 @@ void ModifiedMsdem::computeTrialForces(const std::vector<BodyView>& bodies) {
     }
 }
 
+// StaticFrictionMode::Contact (our addition, doc/theory.md "Static friction on a rotating body").
+// Paper eq. 6 cancels F*_t, which holds the contact still only if the body does not rotate: a box
+// toppling about a corner needs a smaller pivot force, because the rotation itself moves the
+// centre. Here the static force of body I against boundary B is the constraint impulse that
+// stops the free tangential acceleration of the contact point p (the normal-force-weighted
+// centroid of I's contact points with B):
+//   a_free = F*/M + (I_w^-1 T*) x r + omega x (omega x r),   r = p - c,
+//   F_s = -m_eff a_free,t,   m_eff = 1 / (1/M + (r x t).(I_w^-1 (r x t))),   t =
+//   a_free,t/|a_free,t|
+// with T* the torque of the same forces as F* (normal contact torque of B plus the non-contact
+// torque). I_w^-1 = 0 gives back -F*_t. Block-block pairs keep the paper's form (their F* is
+// already a relative, reduced-mass force); a moving boundary is taken as not accelerating.
+void ModifiedMsdem::computeHoldingForces(const ParticleView& particles,
+                                         const std::vector<BodyView>& bodies) {
+    const std::size_t count = aggregates_.size();
+    std::vector<Vec3> weightedPoint(count, Vec3::Zero());
+    std::vector<Vec3> normalTorque(count, Vec3::Zero());
+    std::vector<double> normalSum(count, 0.0);
+    for (const SurfaceRecord& record : records_) {  // serial: fixed summation order
+        if (!(record.overlap > 0) || !(record.normalMagnitude > 0)) {
+            continue;
+        }
+        const PartnerAggregate& aggregate = aggregates_[record.aggregate];
+        const Vec3 point = contactPointOf(particles, record);
+        const Vec3 arm = point - bodies[static_cast<std::size_t>(aggregate.body)].center;
+        weightedPoint[record.aggregate] += record.normalMagnitude * point;
+        normalSum[record.aggregate] += record.normalMagnitude;
+        normalTorque[record.aggregate] += arm.cross(record.normalMagnitude * record.normal);
+    }
+    for (std::size_t a = 0; a < count; ++a) {
+        PartnerAggregate& aggregate = aggregates_[a];
+        aggregate.holdingForce = Vec3::Zero();
+        const double totalNormal = aggregate.normalForce.norm();
+        if (aggregate.partnerBody >= 0 || !(normalSum[a] > 0) || !(totalNormal > 0)) {
+            continue;
+        }
+        const BodyView& body = bodies[static_cast<std::size_t>(aggregate.body)];
+        const Vec3 meanNormal = aggregate.normalForce / totalNormal;
+        const Mat3 projector = Mat3::Identity() - meanNormal * meanNormal.transpose();
+        const Vec3 arm = weightedPoint[a] / normalSum[a] - body.center;
+        const Vec3 trialTorque = body.nonContactTorque + normalTorque[a];
+        const Vec3 freeAcceleration = aggregate.trialForce / body.mass +
+                                      (body.inverseInertiaWorld * trialTorque).cross(arm) +
+                                      body.angularVelocity.cross(body.angularVelocity.cross(arm));
+        const Vec3 tangentialAcceleration = projector * freeAcceleration;
+        const double magnitude = tangentialAcceleration.norm();
+        if (!(magnitude > 0)) {
+            continue;
+        }
+        const Vec3 armCrossT = arm.cross(tangentialAcceleration / magnitude);
+        const double inverseMass =
+            1.0 / body.mass + armCrossT.dot(body.inverseInertiaWorld * armCrossT);
+        aggregate.holdingForce = -tangentialAcceleration / inverseMass;
+    }
+}
+
 // Pass 2: friction per contact (paper eqs. 6 and 7).
 void ModifiedMsdem::computeFriction(const ParticleView& particles,
                                     const std::vector<BodyView>& bodies, double dtForce) {
@@ -300,10 +356,14 @@ void ModifiedMsdem::computeFriction(const ParticleView& particles,
         const PairLaw& law = laws_(particles.material[record.i], particles.material[record.j]);
         const Mat3 projector = Mat3::Identity() - record.normal * record.normal.transpose();
         const double totalNormal = aggregate.normalForce.norm();
-        const Vec3 trialTangential =
-            totalNormal > 0
-                ? Vec3(projector * aggregate.trialForce * record.normalMagnitude / totalNormal)
-                : Vec3::Zero();  // eq. 6
+        const double share = totalNormal > 0 ? record.normalMagnitude / totalNormal : 0.0;
+        // The tangential load the static friction cancels, shared by normal force (eq. 6):
+        // -F*_tau (paper), or minus the holding force of a rotating body (Contact mode).
+        const bool holdsContactPoint =
+            setup_.staticFriction == StaticFrictionMode::Contact && aggregate.partnerBody < 0;
+        const Vec3 trialTangential = holdsContactPoint
+                                         ? Vec3(-projector * aggregate.holdingForce * share)
+                                         : Vec3(projector * aggregate.trialForce * share);
         // Slip at the contact point p on the virtual surface (the point the friction acts at):
         // the rigid velocity there, so the slip damping below is dissipative for rolling and
         // rocking too (the sphere centre's velocity differs from p's by omega x (p - x_i)).
@@ -409,6 +469,9 @@ void ModifiedMsdem::compute(const ParticleView& particles, const std::vector<Bod
     aggregatePartners(particles);
     computeNormalForces(particles, bodies);
     computeTrialForces(bodies);
+    if (setup_.staticFriction == StaticFrictionMode::Contact) {
+        computeHoldingForces(particles, bodies);
+    }
     computeFriction(particles, bodies, dtForce);
     sumResults(particles, bodies, result);
 }

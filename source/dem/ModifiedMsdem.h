@@ -66,6 +66,9 @@ class ModifiedMsdem final : public ContactModel {
         int lastContactSphere = -1, lastNearSphere = -1;
         Vec3 normalForce = Vec3::Zero();  ///< F_n,IB
         Vec3 trialForce = Vec3::Zero();   ///< F* (paper eq. 6, before friction)
+        /// StaticFrictionMode::Contact: the total static force that stops the free tangential
+        /// acceleration of the contact centroid (zero when not computed).
+        Vec3 holdingForce = Vec3::Zero();
     };
     struct Candidate {
         std::uint32_t j = 0;
@@ -83,6 +86,8 @@ class ModifiedMsdem final : public ContactModel {
     void aggregatePartners(const ParticleView& particles);
     void computeNormalForces(const ParticleView& particles, const std::vector<BodyView>& bodies);
     void computeTrialForces(const std::vector<BodyView>& bodies);
+    /// StaticFrictionMode::Contact: PartnerAggregate::holdingForce of every boundary partner.
+    void computeHoldingForces(const ParticleView& particles, const std::vector<BodyView>& bodies);
     void computeFriction(const ParticleView& particles, const std::vector<BodyView>& bodies,
                          double dtForce);
     void sumResults(const ParticleView& particles, const std::vector<BodyView>& bodies,

@@ -115,6 +115,7 @@ void DemSolver::evaluate(const std::vector<rigid::BodyState>& states, double tim
         v.inverseInertiaWorld = constrainedInverseInertia(b.body.inertiaWorld(s.orientation),
                                                           b.body.constraints().rotationMask());
         v.nonContactForce = b.body.mass() * gravity_ + f.externalForce + f.fluidForce;
+        v.nonContactTorque = f.externalTorque + f.fluidTorque;
         if (advanced != nullptr) {
             // The corrector evaluates at the predicted state but advances state n (notes §6.1):
             // the static-friction slip damping acts on the slip of state n (BodyView).

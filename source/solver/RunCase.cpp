@@ -75,6 +75,8 @@ void logConfiguration(RunLog& log, const Run& run) {
     log.line(optionLine("DemNormals", o.normals, dem::toString(o.normals.value)));
     log.line(optionLine("DemDamping", o.calibratedDamping,
                         o.calibratedDamping.value ? "hertz" : "linear"));
+    log.line(
+        optionLine("DemStaticFriction", o.staticFriction, dem::toString(o.staticFriction.value)));
     log.line(optionLine("StaticSpeedThreshold", o.staticSpeedThreshold,
                         num(o.staticSpeedThreshold.value), "m/s"));
     log.line(optionLine("TimeMax", o.timeMax, num(o.timeMax.value), "s"));

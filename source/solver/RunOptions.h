@@ -55,6 +55,8 @@ struct RunOptions {
     Option<double> dtFixed{0};              ///< s, 0 = variable dt
     Option<std::int64_t> maxSteps{-1};      ///< --nsteps, -1 = no limit
     Option<int> threads{0};                 ///< 0 = all cores
+    /// DemStaticFriction: the modified model's static friction (paper or contact)
+    Option<dem::StaticFrictionMode> staticFriction{dem::StaticFrictionMode::Paper};
     Option<bool> writeVtk{true};
 };
 

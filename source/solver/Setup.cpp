@@ -66,6 +66,8 @@ RunOptions resolveOptions(const casedef::CaseDef& c, const casedef::ResolvedCase
     o.calibratedDamping.set(p.demDamping == 2, xmlOrDefault(c, "DemDamping"));
     if (cl.calibratedDamping)
         o.calibratedDamping.set(*cl.calibratedDamping, OptionSource::CommandLine);
+    o.staticFriction.set(static_cast<dem::StaticFrictionMode>(p.demStaticFriction),
+                         xmlOrDefault(c, "DemStaticFriction"));
     const double c0 = r.constants.speedsound;
     if (p.staticSpeedThreshold)
         o.staticSpeedThreshold.set(*p.staticSpeedThreshold, OptionSource::Xml);
@@ -266,6 +268,7 @@ Run makeRun(casedef::CaseDef caseDef, casedef::ResolvedCase resolved, ParticleSe
     run.contact.model = run.options.demModel.value;
     run.contact.normals = run.options.normals.value;
     run.contact.calibratedDamping = run.options.calibratedDamping.value;
+    run.contact.staticFriction = run.options.staticFriction.value;
     run.contact.staticSpeedThreshold = run.options.staticSpeedThreshold.value;
     // Estimated normals have no exact surface distance: the virtual surface sits dp/2 in front of
     // the centre (ParticleSet::surfaceOffset).

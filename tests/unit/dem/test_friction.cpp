@@ -247,6 +247,101 @@ TEST(StaticFriction, RotatingBlockStaysOnSlopeWithSymplecticScheme) {
     EXPECT_LT(state.linearVelocity.norm(), 1e-5);
 }
 
+/// A 2D box (per unit mass: radius of gyration^2 = (w^2 + h^2)/12) pivoting on one corner sphere
+/// resting on a flat floor, rotating about y at omega, pushed at its centre by a horizontal force
+/// plus gravity and an applied torque. The mass is chosen so that the analytic normal reaction of
+/// the pivot equals the Hertz force at the chosen overlap: the model then sees exactly the state
+/// of a rigid box rotating about a fixed corner.
+struct PivotingBox {
+    test::Scene scene;
+    Vec3 pivotReaction;  ///< analytic force of the fixed pivot on the box (N)
+    Vec3 appliedForce;   ///< non-contact force on the box (N)
+};
+
+PivotingBox pivotingBox() {
+    const double width = 0.1, height = 0.4;
+    const double gyration2 = (width * width + height * height) / 12;  // I_c / M
+    const Vec3 centerFromPivot(0.06, 0, 0.18);                        // d = c - p
+    const Vec3 omega(0, 1.5, 0);                                      // rad/s
+    const Vec3 accelerationApplied(3.0, 0, -test::kGravity);          // F / M (m/s^2)
+    const Vec3 torqueApplied(0, 0.05, 0);                             // T / M (m^2/s^2)
+    // Rigid rotation about the fixed pivot, per unit mass: I_P alpha = d x F + T with
+    // I_P = I_c + M |d|^2 (parallel axes), a_c = alpha x d + omega x (omega x d), R = M a_c - F.
+    const double pivotInertia = gyration2 + centerFromPivot.squaredNorm();
+    const Vec3 alpha = (centerFromPivot.cross(accelerationApplied) + torqueApplied) / pivotInertia;
+    const Vec3 centerAcceleration =
+        alpha.cross(centerFromPivot) + omega.cross(omega.cross(centerFromPivot));
+    const Vec3 reactionPerMass = centerAcceleration - accelerationApplied;
+
+    PivotingBox box;
+    test::Scene& s = box.scene;
+    s.addFloor(6, 0);
+    const double nominalOverlap = 0.01 * kDp;
+    const double overlap = test::actualOverlap(nominalOverlap);
+    const Vec3 sphere(0.3 * kDp, 0, kDp - nominalOverlap);
+    // The contact point as the model places it: on the virtual surface, midway into the overlap.
+    const Vec3 pivot = sphere - (0.5 * kDp - 0.5 * overlap) * Vec3::UnitZ();
+    const double normalForce = test::referenceStiffness(0.5) * std::pow(overlap, 1.5);
+    const double mass = normalForce / reactionPerMass.z();
+    const int b = s.addBody(mass, pivot + centerFromPivot);
+    s.addSphere(b, sphere);
+    BodyView& view = s.bodies[0];
+    view.inverseInertiaWorld = Mat3::Zero();
+    view.inverseInertiaWorld(1, 1) = 1.0 / (mass * gyration2);  // 2D: rotation about y only
+    box.appliedForce = mass * accelerationApplied;
+    view.nonContactForce = box.appliedForce;
+    view.nonContactTorque = mass * torqueApplied;
+    s.setBodyVelocity(b, omega.cross(centerFromPivot), omega);  // the pivot does not slip
+    box.pivotReaction = mass * reactionPerMass;
+    return box;
+}
+
+// DemStaticFriction = contact: the static force of a box rotating about a stuck corner is the
+// tangential reaction of a fixed pivot (the rigid-body solution above), here of opposite sign to
+// the push; the paper's form gives -F*_t = -(push), about 2.7 times larger and of the wrong sign.
+TEST(StaticFriction, ContactModeGivesPivotReactionOfRotatingBox) {
+    PivotingBox box = pivotingBox();
+    ContactSetup setup = test::testSetup(DemModel::Modified, true);
+    ASSERT_EQ(setup.staticFriction, StaticFrictionMode::Paper);  // the default is the paper's
+    const double reactionT = box.pivotReaction.x();
+    {
+        setup.staticFriction = StaticFrictionMode::Contact;
+        const ContactResult r = test::computeOnce(setup, box.scene);
+        ASSERT_EQ(r.contacts[0], 1);
+        EXPECT_EQ(r.staticContacts[0], 1);
+        // The Hertz force matches the analytic normal reaction by construction (1e-5: float
+        // offsets, see CancelsTangentialLoadBelowThresholdKineticAbove).
+        EXPECT_NEAR(r.normalForce[0].z(), box.pivotReaction.z(), 1e-5 * box.pivotReaction.z());
+        // 2 % asked; the algebra is exact in 2D, so 1e-3 leaves only the float rounding.
+        EXPECT_NEAR(r.frictionForce[0].x(), reactionT, 1e-3 * std::abs(reactionT));
+        EXPECT_NEAR(r.frictionForce[0].z(), 0, 1e-12 * std::abs(reactionT));
+    }
+    {
+        setup.staticFriction = StaticFrictionMode::Paper;
+        const ContactResult r = test::computeOnce(setup, box.scene);
+        EXPECT_EQ(r.staticContacts[0], 1);
+        const double paperT = -box.appliedForce.x();  // -F*_t: the normal force has no x part
+        EXPECT_NEAR(r.frictionForce[0].x(), paperT, 1e-9 * std::abs(paperT));
+        EXPECT_GT(std::abs(paperT - reactionT), 0.5 * std::abs(reactionT));  // modes differ
+    }
+}
+
+// A body that cannot rotate (I_w^-1 = 0): the contact-point constraint force is -F*_t, the
+// paper's static friction (here a 3-sphere block below mu_s on a slope).
+TEST(StaticFriction, ContactModeReducesToPaperWithoutRotation) {
+    const double angle = std::atan(0.8 * test::testMaterial().staticFriction);
+    TiltedBlock t = tiltedBlock(true, angle, 0.01 * kDp);
+    t.scene.bodies[0].inverseInertiaWorld = Mat3::Zero();
+    ContactSetup setup = test::testSetup(DemModel::Modified, true);
+    const ContactResult paper = test::computeOnce(setup, t.scene);
+    setup.staticFriction = StaticFrictionMode::Contact;
+    const ContactResult contact = test::computeOnce(setup, t.scene);
+    EXPECT_EQ(contact.staticContacts[0], t.spheres);
+    const double scale = paper.frictionForce[0].norm();
+    ASSERT_GT(scale, 0);
+    EXPECT_LT((contact.frictionForce[0] - paper.frictionForce[0]).norm(), 1e-9 * scale);
+}
+
 // (e) Kinetic friction opposes the slip: -mu_k |F_n| v_t/|v_t| (sphere sliding on a flat floor).
 TEST(KineticFriction, OpposesSlip) {
     const Material m = test::testMaterial();
