@@ -75,9 +75,10 @@ double hertzRestitution(double damping) {
     // the sphere flies free with its velocity at that instant).
     constexpr double kStep = 2e-4;  // the undamped contact lasts about 3.2 time units
     constexpr int kMaxSteps = 1000000;
+    // x is the overlap, v = dx/dt its rate (> 0 compressing, i.e. normal speed -v); the
+    // returned value is x'' for unit mass and stiffness.
     auto force = [damping](double x, double v) {
-        const double xp = std::max(x, 0.0);
-        return std::max(0.0, xp * std::sqrt(xp) + damping * std::sqrt(std::sqrt(xp)) * v) * -1.0;
+        return -std::max(0.0, hertzNormalForce(1.0, damping, std::max(x, 0.0), -v));
     };
     double x = 0, v = 1;
     for (int n = 0; n < kMaxSteps; ++n) {

@@ -2,6 +2,7 @@
 // The material law of one contact pair, shared by both MSDEM variants (one source of truth,
 // DESIGN.md): Hertz stiffness, mixed restitution and friction, and the two damping formulas.
 // References: notes §8.1-8.2 (DualSPHysics), §8.3.1 (its damping quirk), §14 (our fix).
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -45,6 +46,19 @@ double pairStaticFriction(const Material& a, const Material& b);
 /// D = -2 ln(e) / sqrt(pi + ln^2 e) or -2 ln(e) / sqrt(pi^2 + ln^2 e). e = 1 gives 0; e -> 0 tends
 /// to 2 (critical damping of the linear spring), which is returned for e <= 0.
 double dampingFactor(double restitution, DampingFormula formula);
+
+/// Search reach of both models, in dp: a sphere resting on a flat lattice sees every partner
+/// under its tent (vertical dp, lateral < dp: r < sqrt(2) dp < 1.5 dp); contact needs r < dp.
+constexpr double kContactReachFactor = 1.5;
+
+/// The normal law both models share (Canelas et al. 2016; paper eq. 4): Hertz elasticity with
+/// the delta^0.25 damping, k delta^1.5 - c delta^0.25 v_n, v_n < 0 approaching. Unclipped: the
+/// modified model clips it at >= 0, the original does not (notes §8.3).
+inline double hertzNormalForce(double stiffness, double damping, double overlap,
+                               double normalSpeed) {
+    const double rootOverlap = std::sqrt(overlap);
+    return stiffness * overlap * rootOverlap - damping * std::sqrt(rootOverlap) * normalSpeed;
+}
 
 /// Restitution of one impact under m x'' = -k x^1.5 - D sqrt(m k) x^0.25 x' with the force
 /// clipped at >= 0. It depends on D only (scaling x by (m v0^2/k)^0.4 removes m, k and the impact

@@ -11,11 +11,6 @@ namespace blocksph::dem {
 
 namespace {
 
-/// Reach of the search: a sphere resting on a flat lattice sees every partner under its tent
-/// (vertical dp, lateral < dp: r < sqrt(2) dp < 1.5 dp).
-constexpr double kReachFactor = 1.5;
-constexpr double kHertzExponent = 1.5;
-constexpr double kDampingExponent = 0.25;
 /// d(k delta^1.5)/d delta = 1.5 k delta^0.5.
 constexpr double kLocalStiffnessFactor = 1.5;
 constexpr double kCollisionMassExponent = 0.4;
@@ -41,7 +36,7 @@ ModifiedMsdem::ModifiedMsdem(const ContactSetup& setup, const ParticleView& init
                              std::size_t bodyCount)
     : setup_(setup),
       bodyCount_(bodyCount),
-      neighbours_(initial, kReachFactor * setup.dp, setup.is2D) {
+      neighbours_(initial, kContactReachFactor * setup.dp, setup.is2D) {
     laws_ = PairLawTable(setup.materials, materialsInUse(initial, setup.materials.size()),
                          kModifiedRadiusFactor * setup.dp,
                          setup.calibratedDamping ? DampingFormula::HertzCalibrated
@@ -223,10 +218,9 @@ void ModifiedMsdem::computeNormalForces(const ParticleView& particles,
         if (record.overlap > 0) {
             const double reducedMass = mass / aggregate.contactSpheres;
             const double damping = law.dampingFactor * std::sqrt(reducedMass * law.stiffness);
-            const double elastic = law.stiffness * std::pow(record.overlap, kHertzExponent);
-            const double viscous =
-                damping * std::pow(record.overlap, kDampingExponent) * record.normalSpeed;
-            record.normalMagnitude = record.weight * std::max(0.0, elastic - viscous);
+            record.normalMagnitude =
+                record.weight * std::max(0.0, hertzNormalForce(law.stiffness, damping,
+                                                               record.overlap, record.normalSpeed));
         }
         if (record.overlap > -kNearContactGap * dp) {
             // In contact or about to touch: the local Hertz stiffness 1.5 k sqrt(delta), taken

@@ -11,10 +11,6 @@ namespace blocksph::dem {
 
 namespace {
 
-/// Contact reach: contact needs r < dp; 1.5 dp keeps the same search as the modified model.
-constexpr double kReachFactor = 1.5;
-constexpr double kHertzExponent = 1.5;
-constexpr double kDampingExponent = 0.25;
 constexpr double kRateStiffnessExponent = 0.4;
 constexpr double kRateSpeedExponent = 0.2;
 
@@ -24,7 +20,7 @@ OriginalMsdem::OriginalMsdem(const ContactSetup& setup, const ParticleView& init
                              std::size_t bodyCount)
     : setup_(setup),
       bodyCount_(bodyCount),
-      neighbours_(initial, kReachFactor * setup.dp, setup.is2D) {
+      neighbours_(initial, kContactReachFactor * setup.dp, setup.is2D) {
     laws_ = PairLawTable(setup.materials, materialsInUse(initial, setup.materials.size()),
                          kOriginalRadiusFactor * setup.dp, DampingFormula::DualSphysicsPi);
 }
@@ -75,8 +71,7 @@ void OriginalMsdem::compute(const ParticleView& particles, const std::vector<Bod
                     const double damping =
                         law.dampingFactor * std::sqrt(reducedMass * law.stiffness);
                     // Not clipped: attractive while separating fast (quirk, notes §8.2).
-                    const double fn = law.stiffness * std::pow(overlap, kHertzExponent) -
-                                      damping * std::pow(overlap, kDampingExponent) * vn;
+                    const double fn = hertzNormalForce(law.stiffness, damping, overlap, vn);
                     const Vec3 vt = v - vn * n;
                     const double vtNorm = vt.norm();
                     const Vec3 t = vtNorm > 0 ? Vec3(vt / vtNorm) : Vec3::Zero();
