@@ -4,8 +4,8 @@
 #
 # End to end: gencase (particles, normals, body properties, VTK), a plot of the particles with
 # their surface normals, and for DEM cases blocksph with both contact models (original and
-# modified MSDEM) plus the comparison with theory (tools/compare_dem.py). Fluid cases stop after
-# gencase until the fluid solver lands (issue 4).
+# modified MSDEM) plus the comparison with theory (tools/compare_dem.py); fluid-only cases run
+# blocksph once. Cases with fluid and blocks stop after gencase until the coupling lands (issue 5).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 case_name="${1:-BallBowl2D}"
@@ -25,8 +25,18 @@ echo "== plot"
 /usr/bin/python3 "$root/tools/plot_particles.py" "$out/$case_name.bsp" "$out/${case_name}_particles.png"
 
 ran_solver=no
-if grep -q 'fluid ' "$out/gencase.log" && ! grep -q 'fluid 0)' "$out/gencase.log"; then
-    echo "== $case_name has fluid: the fluid solver is not built yet (issue 4); stopping after gencase"
+has_fluid=no; has_blocks=no
+grep -q 'fluid 0)' "$out/gencase.log" || has_fluid=yes
+grep -q 'floating 0,' "$out/gencase.log" || has_blocks=yes
+if [ "$has_fluid" = yes ] && [ "$has_blocks" = yes ]; then
+    echo "== $case_name has fluid and blocks: the coupling is not built yet (issue 5); stopping after gencase"
+elif [ "$has_fluid" = yes ]; then
+    echo "== blocksph $case_name (fluid)"
+    rc=0
+    "$bin/blocksph" "$out/$case_name" "$out/run" >"$out/run.log" 2>&1 || rc=$?
+    tail -n 4 "$out/run.log"
+    [ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || { cat "$out/run.log" >&2; exit "$rc"; }
+    fluid_run=yes
 else
     for model in original modified; do
         echo "== blocksph $case_name --dem $model"
@@ -51,6 +61,9 @@ row "$case_name.bsp" "particles (binary; doc/file-formats.md)"
 row "${case_name}_All.vtp" "particles for ParaView (also _Bound.vtp, _Fluid.vtp)"
 row "${case_name}_particles.png" "particles coloured by type, with boundary surface normals"
 row "gencase.log" "the gencase log"
+if [ "${fluid_run:-no}" = yes ]; then
+    row "run/" "blocksph run: particles/PartFluid.pvd (ParaView), Run.out, Run.csv"
+fi
 if [ "$ran_solver" = yes ]; then
     row "original/, modified/" "blocksph runs: floatings/Floating_mk*.csv, particles/*.pvd, Run.out, Run.csv"
     row "${case_name}_comparison.png" "original vs modified MSDEM vs theory (errors in _comparison.json)"
