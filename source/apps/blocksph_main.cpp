@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/CommandLine.h"
 #include "common/InputError.h"
 #include "solver/RunCase.h"
 
@@ -56,25 +57,6 @@ struct Options {
     CommandLineOverrides overrides;
 };
 
-double parsePositive(const std::string& option, const std::string& text) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !(v > 0)) {
-        throw InputError({}, "option " + option, "invalid value '" + text + "'", "a number > 0");
-    }
-    return v;
-}
-
-long long parseCount(const std::string& option, const std::string& text) {
-    char* end = nullptr;
-    const long long v = std::strtoll(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || v < 1) {
-        throw InputError({}, "option " + option, "invalid value '" + text + "'",
-                         "a whole number >= 1");
-    }
-    return v;
-}
-
 Options parseArguments(int argc, char** argv, bool& helpOnly) {
     Options o;
     helpOnly = false;
@@ -90,13 +72,13 @@ Options parseArguments(int argc, char** argv, bool& helpOnly) {
             helpOnly = true;
             return o;
         } else if (a == "--tmax") {
-            o.overrides.timeMax = parsePositive(a, next());
+            o.overrides.timeMax = blocksph::parsePositiveOption(a, next());
         } else if (a == "--tout") {
-            o.overrides.timeOut = parsePositive(a, next());
+            o.overrides.timeOut = blocksph::parsePositiveOption(a, next());
         } else if (a == "--nsteps") {
-            o.overrides.maxSteps = parseCount(a, next());
+            o.overrides.maxSteps = blocksph::parseCountOption(a, next());
         } else if (a == "--threads") {
-            o.overrides.threads = static_cast<int>(parseCount(a, next()));
+            o.overrides.threads = static_cast<int>(blocksph::parseCountOption(a, next()));
         } else if (a == "--dem") {
             const std::string v = next();
             if (v == "original")

@@ -12,6 +12,7 @@
 #include <omp.h>
 
 #include "casedef/CaseReader.h"
+#include "common/CommandLine.h"
 #include "common/InputError.h"
 #include "gencase/BuildCase.h"
 
@@ -46,15 +47,6 @@ struct Options {
     int threads = 0;
 };
 
-double parsePositive(const std::string& option, const std::string& text) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !(v > 0)) {
-        throw InputError({}, "option " + option, "invalid value '" + text + "'", "a number > 0");
-    }
-    return v;
-}
-
 Options parseArguments(int argc, char** argv, bool& helpOnly) {
     Options o;
     helpOnly = false;
@@ -70,11 +62,11 @@ Options parseArguments(int argc, char** argv, bool& helpOnly) {
             helpOnly = true;
             return o;
         } else if (a == "--dp") {
-            o.build.dp = parsePositive(a, next());
+            o.build.dp = blocksph::parsePositiveOption(a, next());
         } else if (a.rfind("-dp:", 0) == 0) {
-            o.build.dp = parsePositive("-dp", a.substr(4));
+            o.build.dp = blocksph::parsePositiveOption("-dp", a.substr(4));
         } else if (a == "--threads") {
-            o.threads = static_cast<int>(parsePositive(a, next()));
+            o.threads = static_cast<int>(blocksph::parseCountOption(a, next()));
         } else if (a == "--no-vtk") {
             o.write.vtk = false;
         } else if (!a.empty() && a[0] == '-') {

@@ -5,10 +5,11 @@ namespace {
 
 std::string formatMessage(const SourceLocation& where, const std::string& element,
                           const std::string& problem, const std::string& expected) {
-    std::string msg = where.file.empty() ? std::string("<input>") : where.file;
-    if (where.line > 0)
+    // Errors not tied to a file (command-line options) start with "error:" alone.
+    std::string msg = where.file;
+    if (!msg.empty() && where.line > 0)
         msg += ":" + std::to_string(where.line);
-    msg += ": error: ";
+    msg += msg.empty() ? "error: " : ": error: ";
     if (!element.empty())
         msg += element + ": ";
     msg += problem;
