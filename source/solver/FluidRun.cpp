@@ -1,4 +1,5 @@
 #include "solver/FluidRun.h"
+#include "solver/OutputSchedule.h"
 
 #include <omp.h>
 #include <sys/resource.h>
@@ -19,8 +20,6 @@ namespace blocksph::solver {
 namespace fs = std::filesystem;
 namespace {
 
-/// Output times are k TimeOut; a time within this fraction of TimeOut of one is on it.
-constexpr double kOutputTimeTolerance = 1e-9;
 /// Live progress on the terminal between outputs, at most this often (s of wall time).
 constexpr double kLiveProgressInterval = 5.0;
 /// getrusage reports ru_maxrss in KiB on Linux.
@@ -242,19 +241,14 @@ RunSummary runFluidCase(const Run& run, const std::string& outDir, std::ostream&
     writeVtk();
     progress(true);
 
-    const double tOut = o.timeOut.value;
-    const double tMax = o.timeMax.value;
-    const double eps = kOutputTimeTolerance * tOut;
-    std::int64_t nextMain = 1;
+    OutputSchedule schedule(o.timeOut.value, o.timeMax.value);
     RunSummary summary;
     double lastLive = 0;
-    while (solver.time() < tMax - eps) {
+    while (!schedule.finished(solver.time())) {
         if (o.maxSteps.value >= 0 && solver.steps() >= o.maxSteps.value)
             break;
-        // Output times are k TimeOut exactly, computed, not accumulated.
-        const double mainTime = std::min(static_cast<double>(nextMain) * tOut, tMax);
         try {
-            solver.step(mainTime);
+            solver.step(schedule.nextStop());
         } catch (const InstabilityError& e) {
             summary.status = ExitCode::Unstable;
             summary.message = e.what();
@@ -264,11 +258,7 @@ RunSummary runFluidCase(const Run& run, const std::string& outDir, std::ostream&
             log.line(format("  t=%.6f s: fluid particle %u excluded (%s)", x.time, x.id,
                             toString(x.reason)));
         }
-        const double t = solver.time();
-        const bool isMain = t >= mainTime - eps;
-        while (static_cast<double>(nextMain) * tOut <= t + eps)
-            ++nextMain;
-        if (isMain) {
+        if (schedule.reached(solver.time()).main) {
             ++part;
             writeVtk();
             progress(true);

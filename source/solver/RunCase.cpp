@@ -1,4 +1,5 @@
 #include "solver/RunCase.h"
+#include "solver/OutputSchedule.h"
 
 #include <omp.h>
 
@@ -22,8 +23,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kRadToDeg = 57.295779513082320876798;
-/// Output times are k TimeOut; a time within this fraction of TimeOut of one is on it.
-constexpr double kOutputTimeTolerance = 1e-9;
 /// Live progress on the terminal between outputs, at most this often (s of wall time).
 constexpr double kLiveProgressInterval = 5.0;
 
@@ -294,35 +293,22 @@ RunSummary runCase(Run run, const std::string& outDir, std::ostream& terminal,
     writeVtk();
     progress(true);
 
-    const double tOut = o.timeOut.value;
-    const double tMax = o.timeMax.value;
-    const double tExtra =
-        o.timeOutExtra.value > 0 ? o.timeOutExtra.value : std::numeric_limits<double>::infinity();
-    const double eps = kOutputTimeTolerance * tOut;
-    std::int64_t nextMain = 1, nextExtra = 1;
+    OutputSchedule schedule(o.timeOut.value, o.timeMax.value, o.timeOutExtra.value);
     RunSummary summary;
     double lastLive = 0;
-    while (solver.time() < tMax - eps) {
+    while (!schedule.finished(solver.time())) {
         if (o.maxSteps.value >= 0 && solver.steps() >= o.maxSteps.value)
             break;
-        // Output times are k TimeOut (and k TimeOutExtra) exactly, computed, not accumulated.
-        const double mainTime = std::min(static_cast<double>(nextMain) * tOut, tMax);
-        const double extraTime = static_cast<double>(nextExtra) * tExtra;
         try {
-            solver.step(std::min(mainTime, extraTime));
+            solver.step(schedule.nextStop());
         } catch (const InstabilityError& e) {
             summary.status = ExitCode::Unstable;
             summary.message = e.what();
             break;
         }
-        const double t = solver.time();
-        const bool isMain = t >= mainTime - eps;
-        const bool isExtra = t >= extraTime - eps;
-        while (static_cast<double>(nextMain) * tOut <= t + eps)
-            ++nextMain;
-        while (static_cast<double>(nextExtra) * tExtra <= t + eps)
-            ++nextExtra;
-        if (isMain || isExtra)
+        const OutputSchedule::Reached due = schedule.reached(solver.time());
+        const bool isMain = due.main;
+        if (due.main || due.extra)
             writeCsvLines();
         if (isMain) {
             ++part;
