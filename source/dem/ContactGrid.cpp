@@ -97,6 +97,15 @@ void ContactNeighbours::rebin(const ParticleView& particles) {
     dynamicGrid_.bin(particles.pos, dynamicBoundaries_);
 }
 
+void checkComputeArguments(std::size_t bodies, std::size_t expectedBodies, double dtForce) {
+    if (bodies != expectedBodies) {
+        throw std::invalid_argument("dem: body count differs from the one the model was built for");
+    }
+    if (!(dtForce > 0) || !std::isfinite(dtForce)) {
+        throw std::invalid_argument("dem: dtForce must be positive and finite");
+    }
+}
+
 void resetContactResult(std::size_t n, std::size_t bodyCount, ContactResult& result) {
     for (auto* v : {&result.normalForce, &result.normalTorque, &result.frictionForce,
                     &result.frictionTorque}) {

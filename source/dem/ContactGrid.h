@@ -126,4 +126,8 @@ void checkParticleView(const ParticleView& particles);
 /// infinity, maxOverlapRatio = 0.
 void resetContactResult(std::size_t n, std::size_t bodyCount, ContactResult& result);
 
+/// The checks every ContactModel::compute makes on its arguments (std::invalid_argument): the
+/// body count the model was built for, and a positive, finite dtForce.
+void checkComputeArguments(std::size_t bodies, std::size_t expectedBodies, double dtForce);
+
 }  // namespace blocksph::dem

@@ -27,12 +27,7 @@ OriginalMsdem::OriginalMsdem(const ContactSetup& setup, const ParticleView& init
 
 void OriginalMsdem::compute(const ParticleView& particles, const std::vector<BodyView>& bodies,
                             double dtForce, ContactResult& result) {
-    if (bodies.size() != bodyCount_) {
-        throw std::invalid_argument("dem: body count differs from the one the model was built for");
-    }
-    if (!(dtForce > 0) || !std::isfinite(dtForce)) {
-        throw std::invalid_argument("dem: dtForce must be positive and finite");
-    }
+    checkComputeArguments(bodies.size(), bodyCount_, dtForce);
     neighbours_.rebin(particles);
     resetContactResult(particles.n, bodyCount_, result);
     const double dp = setup_.dp;
