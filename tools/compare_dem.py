@@ -15,8 +15,19 @@ theory); it cannot be combined with a theory CSV.
 Error figures (printed and in the JSON):
   * BallBowl2D: RMS of the centre position error |c_run - c_theory| over 0-1.8 s, in % of the
     bowl radius R (the trajectory of Fig. 4(b));
-  * BoxTopple2D, BoxWall2D: RMS of the centroid velocity error |v_run - v_theory| over the
-    compared interval (0 to the theory's landing), in % of the theory's peak speed (Fig. 5(b)).
+  * BoxTopple2D, BoxWall2D: RMS of the centroid velocity error |v_run - v_theory| from t = 0 to
+    the first landing, the theory's or the run's, whichever comes first, in % of the theory's
+    peak speed up to its landing (Fig. 5(b)); and the landing time of the run against the
+    theory's (the landing error), in ms and in % of the theory's landing time.
+    Why the first landing: the theory is a rigid box and ends at its landing; after an impact
+    the run's velocity jumps by more than the peak speed within a millisecond, so an interval
+    that ran past the run's own landing would measure the landing time, not the velocity history
+    (1 ms early alone scores 3.7 % in BoxTopple2D). The landing time is reported and checked
+    separately instead. The run has landed at the first output row after which its centroid
+    velocity changes faster than IMPACT_ACCELERATION (an impact; the rigid-body phases stay
+    below about 2 g, the measured landings are 300-900 g over one 0.5 ms row) while the box
+    has turned to within LANDING_ROTATION_TOLERANCE of the theory's rotation at its landing
+    (so a rattle far from the landing, as the original model's at the start, is no landing).
 The run is interpolated linearly onto the theory's time grid; a run that ends early is compared
 over what it covers and its coverage is reported.
 Run with /usr/bin/python3 (Debian's numpy and matplotlib).
@@ -37,7 +48,16 @@ import box_wall  # noqa: E402
 import ode  # noqa: E402
 
 CASES = ("BallBowl2D", "BoxTopple2D", "BoxWall2D")
+BOX_CASES = ("BoxTopple2D", "BoxWall2D")
 THEORY_DT_OUT = 1e-3  # s, the theory's output grid (the comparison points)
+# A box run has landed (an impact) where its centroid velocity changes faster than this between
+# two output rows: 20 g, ten times the rigid-body phases' accelerations and a fifteenth of the
+# slowest measured landing (doc/validation.md "DEM validation runs").
+IMPACT_ACCELERATION = 20.0 * 9.81  # m/s^2
+# deg: an impact is the landing only once the box has turned (from its start) to within this of
+# the theory's turn at its landing (90 deg in BoxTopple2D, 60 in BoxWall2D); the modified runs
+# meet the floor within 0.2 deg of it.
+LANDING_ROTATION_TOLERANCE = 10.0
 MODEL_STYLES = {"original": ("tab:red", "--"), "modified": ("tab:blue", "-")}
 
 
@@ -85,33 +105,62 @@ def theory(case, dt=None, corner_radius=0.0):
         t_compare = ball_bowl.T_END
     elif case == "BoxTopple2D":
         traj, log = box_topple.solve(**box_options)
-        t_compare = box_topple.landing_time(log) or traj.t_end
+        t_landing = box_topple.landing_time(log)
+        t_compare = t_landing or traj.t_end
     elif case == "BoxWall2D":
         traj, log = box_wall.solve(**box_options)
-        t_compare = box_wall.landing_time(log) or traj.t_end
+        t_landing = box_wall.landing_time(log)
+        t_compare = t_landing or traj.t_end
     else:
         raise ValueError("unknown case '%s' (expected one of %s)" % (case, ", ".join(CASES)))
     t = ode.time_grid(t_compare, THEORY_DT_OUT)
     s = traj.sample(t)
     out = {"time": t, "t_compare": float(t_compare)}
+    if case in BOX_CASES:
+        out["t_landing"] = None if t_landing is None else float(t_landing)
+        out["roty"] = s[:, 4]
     for i, name in enumerate(["cx", "cz", "vx", "vz"]):
         out[name] = s[:, i]
     return out
 
 
 def theory_from_csv(path):
+    """A theory CSV (time,cx,cz,vx,vz[,...]) as written by tools/theory/: its last row is the end
+    of the compared interval and, for the box cases, the theory's landing."""
     data = read_csv(path)
     data["t_compare"] = float(data["time"][-1])
+    data["t_landing"] = data["t_compare"]
     return data
 
 
-def _on_theory_grid(run, th):
-    """Run values interpolated on the theory times it covers: (mask, dict of arrays)."""
+def _on_theory_grid(run, th, t_end=None):
+    """Run values interpolated on the theory times it covers up to t_end (default: the end of
+    the theory's compared interval): (mask, dict of arrays)."""
     t_run = run["time"]
+    t_end = th["t_compare"] if t_end is None else t_end
     mask = (th["time"] >= t_run[0] - 1e-9) & (th["time"] <= t_run[-1] + 1e-9)
-    mask &= th["time"] <= th["t_compare"] + 1e-12
+    mask &= th["time"] <= t_end + 1e-12
     tt = th["time"][mask]
     return mask, {k: np.interp(tt, t_run, run[k]) for k in ("cx", "cz", "vx", "vz")}
+
+
+def run_landing_time(run, th):
+    """Time of the last output row before the run's landing (module docstring): its first
+    impact with the box turned to within LANDING_ROTATION_TOLERANCE of the theory's turn at its
+    landing; None if there is none."""
+    t = run["time"]
+    if len(t) < 2:
+        return None
+    dv = np.hypot(np.diff(run["vx"]), np.diff(run["vz"]))
+    fast = np.nonzero(dv > IMPACT_ACCELERATION * np.diff(t))[0]
+    if not len(fast):
+        return None
+    if "roty" not in th:
+        raise ValueError("the box theory needs its rotation (column roty) to tell a landing")
+    turn_at_landing = th["roty"][-1] - th["roty"][0]
+    turn = run["roty"][fast] - run["roty"][0]
+    near = fast[np.abs(turn - turn_at_landing) < LANDING_ROTATION_TOLERANCE]
+    return float(t[near[0]]) if len(near) else None
 
 
 def position_error_percent(run, th, length_scale):
@@ -123,39 +172,57 @@ def position_error_percent(run, th, length_scale):
     return 100.0 * math.sqrt(float(np.mean(d2))) / length_scale, _coverage(mask, th)
 
 
-def velocity_error_percent(run, th):
-    """RMS |v_run - v_theory| over the compared interval, % of the theory's peak speed there."""
-    mask, r = _on_theory_grid(run, th)
+def velocity_error_percent(run, th, t_end=None):
+    """RMS |v_run - v_theory| from 0 to t_end (default: the theory's compared interval), % of the
+    theory's peak speed over its whole compared interval."""
+    t_end = th["t_compare"] if t_end is None else min(t_end, th["t_compare"])
+    mask, r = _on_theory_grid(run, th, t_end)
     if not np.any(mask):
         raise ValueError("the run does not overlap the compared interval")
     inside = th["time"] <= th["t_compare"] + 1e-12
     peak = float(np.max(np.hypot(th["vx"][inside], th["vz"][inside])))
     d2 = (r["vx"] - th["vx"][mask])**2 + (r["vz"] - th["vz"][mask])**2
-    return 100.0 * math.sqrt(float(np.mean(d2))) / peak, _coverage(mask, th)
+    return 100.0 * math.sqrt(float(np.mean(d2))) / peak, _coverage(mask, th, t_end)
 
 
-def _coverage(mask, th):
-    inside = th["time"] <= th["t_compare"] + 1e-12
+def _coverage(mask, th, t_end=None):
+    t_end = th["t_compare"] if t_end is None else t_end
+    inside = th["time"] <= t_end + 1e-12
     return float(np.count_nonzero(mask)) / float(np.count_nonzero(inside))
 
 
 def case_error(case, run, th):
-    """(error %, metric description, coverage) of one run against the theory."""
+    """Error figures of one run against the theory: dict with error_percent, metric (its
+    description), coverage (the share of the compared interval the run covers), compared_to_s
+    (the end of the compared interval) and, for the box cases, landing_s (the run's landing,
+    None if it has not landed) and landing_error_ms / landing_error_percent (run minus theory;
+    None when either has no landing)."""
     if case == "BallBowl2D":
         err, cov = position_error_percent(run, th, ball_bowl.BOWL_RADIUS)
-        return err, "RMS centre position error, % of R", cov
-    err, cov = velocity_error_percent(run, th)
-    return err, "RMS centroid velocity error, % of the theory's peak speed", cov
+        return {"error_percent": err, "metric": "RMS centre position error, % of R",
+                "coverage": cov, "compared_to_s": th["t_compare"]}
+    landing = run_landing_time(run, th)
+    t_end = th["t_compare"] if landing is None else min(landing, th["t_compare"])
+    err, cov = velocity_error_percent(run, th, t_end)
+    out = {"error_percent": err, "coverage": cov, "compared_to_s": t_end, "landing_s": landing,
+           "metric": "RMS centroid velocity error to the first landing, % of the theory's peak "
+                     "speed",
+           "landing_error_ms": None, "landing_error_percent": None}
+    if landing is not None and th.get("t_landing") is not None:
+        out["landing_error_ms"] = 1e3 * (landing - th["t_landing"])
+        out["landing_error_percent"] = 100.0 * (landing - th["t_landing"]) / th["t_landing"]
+    return out
 
 
 def compare(case, runs, th, mk=None):
     """runs: {label: dir or csv}. Returns the result dict (also the JSON content)."""
-    result = {"case": case, "interval_s": [0.0, th["t_compare"]], "runs": {}}
+    result = {"case": case, "interval_s": [0.0, th["t_compare"]],
+              "theory_landing_s": th.get("t_landing"), "runs": {}}
     for label, where in runs.items():
         path = floating_csv(where, mk)
-        err, metric, cov = case_error(case, read_csv(path), th)
-        result["metric"] = metric
-        result["runs"][label] = {"file": path, "error_percent": err, "coverage": cov}
+        figures = case_error(case, read_csv(path), th)
+        result["metric"] = figures.pop("metric")
+        result["runs"][label] = dict(file=path, **figures)
     return result
 
 
@@ -235,11 +302,18 @@ def main(argv=None):
         return 2
     plot(a.case, runs, th, a.png, a.mk)
     result["corner_radius_m"] = a.corner_radius if a.theory == "auto" else None
-    print("%s: %s, t = 0-%.4f s%s" % (a.case, result["metric"], th["t_compare"],
+    print("%s: %s, theory t = 0-%.4f s%s" % (a.case, result["metric"], th["t_compare"],
                                      ", corners rounded to %g m" % a.corner_radius
                                      if a.corner_radius > 0 else ""))
     for label, r in result["runs"].items():
         note = "" if r["coverage"] > 0.999 else "  (run covers %.0f %%)" % (100 * r["coverage"])
+        if a.case in BOX_CASES:
+            note += "  to %.4f s; " % r["compared_to_s"]
+            if r["landing_error_ms"] is not None:
+                note += "landing at %.4f s, %+.1f ms (%+.2f %%) against the theory" % (
+                    r["landing_s"], r["landing_error_ms"], r["landing_error_percent"])
+            else:
+                note += "no landing in the run"
         print("  %-10s %8.3f %%%s" % (label, r["error_percent"], note))
     if a.json:
         with open(a.json, "w") as f:

@@ -115,12 +115,15 @@ def collect(cases, dps, models, work, theories=None, mk=None, sharp=False):
                     continue
                 try:
                     summary = read_run_summary(folder)
-                    for key in ("wall_time_s", "steps", "particles", "physical_time_s"):
+                    for key in ("wall_time_s", "steps", "particles", "physical_time_s",
+                                "exit_status"):
                         row[key] = summary.get(key)
                     th = reference(case, dp)
                     csv = compare_dem.floating_csv(folder, mk)
-                    err, _, cov = compare_dem.case_error(case, compare_dem.read_csv(csv), th)
-                    row["error_percent"], row["coverage"] = err, cov
+                    figures = compare_dem.case_error(case, compare_dem.read_csv(csv), th)
+                    row["error_percent"], row["coverage"] = (figures["error_percent"],
+                                                             figures["coverage"])
+                    row["landing_error_ms"] = figures.get("landing_error_ms")
                 except (ValueError, OSError) as e:
                     row["status"] = "error: %s" % e
                 rows.append(row)
@@ -129,20 +132,25 @@ def collect(cases, dps, models, work, theories=None, mk=None, sharp=False):
 
 def markdown(rows):
     lines = ["| case | model | dp (m) | particles | steps | wall time (s) | wall / simulated "
-             "time | error (%) |",
-             "|---|---|---|---|---|---|---|---|"]
+             "time | error (%) | landing error (ms) |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         if r["status"] != "ok":
-            lines.append("| %s | %s | %g | - | - | - | - | %s |" % (r["case"], r["model"], r["dp"],
-                                                                   r["status"]))
+            lines.append("| %s | %s | %g | - | - | - | - | %s | - |" % (
+                r["case"], r["model"], r["dp"], r["status"]))
             continue
+        landing = r.get("landing_error_ms")
+        landing = "%+.1f" % landing if landing is not None else (
+            "no landing" if r["case"] in BOX_CASES else "-")
         cov = "" if r["coverage"] > 0.999 else " (covers %.0f %%)" % (100 * r["coverage"])
+        if r.get("exit_status") not in (None, "success"):
+            cov += " (%s at t = %.4g s)" % (r["exit_status"], r["physical_time_s"])
         simulated = r.get("physical_time_s")
         ratio = ("%.3g" % (r["wall_time_s"] / simulated)
                  if isinstance(simulated, float) and simulated > 0 else "-")
-        lines.append("| %s | %s | %g | %d | %d | %.3g | %s | %.3g%s |" % (
+        lines.append("| %s | %s | %g | %d | %d | %.3g | %s | %.3g%s | %s |" % (
             r["case"], r["model"], r["dp"], r["particles"], r["steps"], r["wall_time_s"], ratio,
-            r["error_percent"], cov))
+            r["error_percent"], cov, landing))
     return "\n".join(lines) + "\n"
 
 

@@ -10,10 +10,11 @@ coordinates (the lattice reference, the floor, the wall, the box, and for BoxWal
 placement that makes the corner discs of radius dp/2 touch floor and wall: box_wall.py
 initial_state); everything else (mass, inertia, force rows, materials, parameters) is kept.
 
-    box_cases.py CASE DP OUT_Def.xml [--force-table t0:f0,t1:f1,...]
+    box_cases.py CASE DP OUT_Def.xml [--force-table t0:f0,t1:f1,...] [--young-modulus E]
 
 CASE is BoxTopple2D or BoxWall2D. --force-table replaces BoxTopple2D's <linearforce> rows
-(x component, N per metre) for experiments.
+(x component, N per metre) and --young-modulus every property's Young_Modulus (Pa), for
+experiments (the contact-stiffness series of doc/validation.md).
 """
 import argparse
 import math
@@ -23,6 +24,7 @@ import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import box_topple  # noqa: E402
+import planar_box  # noqa: E402
 import box_wall  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
@@ -100,14 +102,15 @@ def wall_case(template, dp):
     return root
 
 
-def parse_force_table(text):
-    rows = []
-    for item in text.split(","):
-        t, sep, f = item.partition(":")
-        if not sep:
-            raise ValueError("force rows are TIME:FORCE, got '%s'" % item)
-        rows.append((float(t), float(f)))
-    return rows
+def set_young_modulus(root, young_modulus):
+    """Every <property>'s Young_Modulus set to young_modulus (Pa)."""
+    if not (young_modulus > 0 and math.isfinite(young_modulus)):
+        raise ValueError("Young's modulus must be > 0 (Pa), got %g" % young_modulus)
+    found = root.findall("./casedef/properties/property/Young_Modulus")
+    if not found:
+        raise ValueError("the case has no <property> with a Young_Modulus")
+    for e in found:
+        e.set("value", _fmt(young_modulus))
 
 
 def main(argv=None):
@@ -116,16 +119,20 @@ def main(argv=None):
     p.add_argument("dp", type=float)
     p.add_argument("out")
     p.add_argument("--force-table", default=None, help="BoxTopple2D: t0:f0,t1:f1,... (N/m)")
+    p.add_argument("--young-modulus", type=float, default=None,
+                   help="Pa, for every property (default: the case's)")
     a = p.parse_args(argv)
     template = os.path.join(ROOT, "xml_cases", a.case, a.case + "_Def.xml")
     try:
         if not a.dp > 0:
             raise ValueError("dp must be > 0")
         if a.case == "BoxTopple2D":
-            ft = parse_force_table(a.force_table) if a.force_table else None
+            ft = planar_box.parse_force_table(a.force_table) if a.force_table else None
             root = topple_case(template, a.dp, ft)
         else:
             root = wall_case(template, a.dp)
+        if a.young_modulus is not None:
+            set_young_modulus(root, a.young_modulus)
     except (ValueError, OSError, ET.ParseError) as e:
         print("box_cases: error: %s" % e, file=sys.stderr)
         return 2

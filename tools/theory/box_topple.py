@@ -137,9 +137,13 @@ def main(argv=None):
     p.add_argument("--mu", type=float, default=FRICTION)
     p.add_argument("--corner-radius", type=float, default=0.0,
                    help="corner rounding r, m: 0 (default) the sharp box, dp/2 the multi-sphere box")
+    p.add_argument("--force-table", default=None,
+                   help="t0:f0,t1:f1,... (N/m at the centroid, linear between rows) instead of the "
+                   "case's rows; the same syntax as box_cases.py --force-table")
     a = p.parse_args(argv)
     try:
-        traj, log = solve(mu=a.mu, dt=a.dt, corner_radius=a.corner_radius)
+        table = planar_box.parse_force_table(a.force_table) if a.force_table else FORCE_TABLE
+        traj, log = solve(mu=a.mu, dt=a.dt, corner_radius=a.corner_radius, force_table=table)
     except (ValueError, planar_box.UnmodelledMotion) as e:
         print("%s: error: %s" % (os.path.basename(__file__), e), file=sys.stderr)
         return 2

@@ -282,6 +282,18 @@ def _cone_excess(box, phase, t, y):
     return abs(f["H"]) - box.mu * f["N"]
 
 
+def parse_force_table(text):
+    """Rows (time, value) from "t0:f0,t1:f1,..." (the --force-table option of box_cases.py and
+    box_topple.py)."""
+    rows = []
+    for item in text.split(","):
+        t, sep, f = item.partition(":")
+        if not sep:
+            raise ValueError("force rows are TIME:FORCE, got '%s'" % item)
+        rows.append((float(t), float(f)))
+    return rows
+
+
 def piecewise_linear(table):
     """F(t) from rows (time, value): linear between rows, constant outside (the <linearforce>
     rule of doc/user-guide.md)."""

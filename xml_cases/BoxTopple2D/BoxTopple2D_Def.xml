@@ -69,8 +69,8 @@
             </floating>
         </floatings>
         <properties>
-            <property name="rough_block" comment="stiff but not concrete, to keep the DEM dt reasonable">
-                <Young_Modulus value="1e10" units_comment="Pa" />
+            <property name="rough_block" comment="a contact stiffness, not a material: the theory is a rigid box on a point pivot, and the multi-sphere corner that carries the whole weight must turn the box by far less than its balance angle (5.2 deg) before the next sphere lets go: 0.065 deg at dp 0.01 here, 1.4 deg at E = 1e10 (doc/validation.md, the E series)">
+                <Young_Modulus value="1e12" units_comment="Pa" />
                 <PoissonRatio value="0.3" />
                 <Restitution_Coefficient value="0.5" />
                 <Kfric value="0.6" />
@@ -87,6 +87,7 @@
             <parameter key="RigidAlgorithm" value="2" comment="DEM" />
             <parameter key="DemModel" value="modified" comment="original | modified" />
             <parameter key="TimeMax" value="2" comment="the theory lands at 1.144 s" />
+            <parameter key="DtMin" value="1e-7" comment="s: the stiff contacts need steps down to 6e-6 s while the pivot slips; the default 0.05 h/c0 (2.2e-5 s at dp 0.02) would raise them" />
             <parameter key="TimeOut" value="0.005" />
             <parameter key="TimeOutExtra" value="0.0005" comment="body history every 0.5 ms: the comparison interpolates it linearly, and at 5 ms the landing (a velocity jump inside one interval) alone gave 5-6 % of error" />
         </parameters>

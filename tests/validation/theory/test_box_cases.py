@@ -91,6 +91,17 @@ class BoxCasesTest(unittest.TestCase):
             self.assertEqual(bc.main(["BoxTopple2D", "0", out]), 2)
             self.assertEqual(bc.main(["BoxTopple2D", "0.02", out, "--force-table", "1,2"]), 2)
 
+    def test_young_modulus_option_sets_every_property(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "case_Def.xml")
+            for case in bc.CASES:
+                self.assertEqual(bc.main([case, "0.02", out, "--young-modulus", "3e13"]), 0)
+                props = ET.parse(out).getroot().findall("./casedef/properties/property")
+                self.assertTrue(props)
+                for p in props:
+                    self.assertEqual(float(p.find("Young_Modulus").get("value")), 3e13)
+                self.assertEqual(bc.main([case, "0.02", out, "--young-modulus", "0"]), 2)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -1,6 +1,9 @@
 """Checks of tools/theory/box_topple.py (run with /usr/bin/python3)."""
+import contextlib
+import io
 import math
 import os
+import tempfile
 import unittest
 import xml.etree.ElementTree as ET
 
@@ -133,6 +136,23 @@ class BoxToppleTest(unittest.TestCase):
         prop = root.find("./casedef/properties/property")
         self.assertAlmostEqual(float(prop.find("Kfric").get("value")), bt.FRICTION)
         self.assertAlmostEqual(float(prop.find("Sfric").get("value")), bt.FRICTION)
+
+
+class CommandLineTest(unittest.TestCase):
+    def test_force_table_option_gives_the_same_reference_as_solve(self):
+        table = [(0.0, 400.0), (2.0, 400.0)]  # a constant push: tips, slips, lands
+        _, log = bt.solve(dt=1e-4, force_table=table)
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "t.csv")
+            printed = io.StringIO()
+            with contextlib.redirect_stdout(printed):
+                rc = bt.main(["--out", out, "--dt", "1e-4", "--force-table", "0:400,2:400"])
+            self.assertEqual(rc, 0)
+            last = np.loadtxt(out, delimiter=",", skiprows=1)[-1]
+            self.assertAlmostEqual(last[0], bt.landing_time(log), delta=1e-9)
+            self.assertIn("%.9f s: landing" % bt.landing_time(log), printed.getvalue())
+            with contextlib.redirect_stderr(io.StringIO()):
+                self.assertEqual(bt.main(["--out", out, "--force-table", "0:100"]), 2)
 
 
 class RoundedCornerTest(unittest.TestCase):

@@ -20,7 +20,7 @@ THEORY_DT = 1e-4  # s: fast and converged for these checks
 
 
 def write_run(folder, th, mk=1, shift=(0.0, 0.0, 0.0, 0.0), every=1, until=None,
-              wall_time=1.0):
+              wall_time=1.0, exit_status=None):
     """A blocksph-like output folder: floatings/Floating_mk<mk>.csv with the solver's header
     (theory + shift in cx, cz, vx, vz) and Run.csv."""
     os.makedirs(os.path.join(folder, "floatings"), exist_ok=True)
@@ -32,11 +32,17 @@ def write_run(folder, th, mk=1, shift=(0.0, 0.0, 0.0, 0.0), every=1, until=None,
     table[:, 0] = th["time"][keep]
     for k, name in enumerate(("cx", "cz", "vx", "vz")):
         table[:, names.index(name)] = th[name][keep] + shift[k]
+    if "roty" in th:  # the solver's rotation is counted from the start
+        table[:, names.index("roty")] = th["roty"][keep] - th["roty"][0]
     np.savetxt(os.path.join(folder, "floatings", "Floating_mk%d.csv" % mk), table,
                delimiter=",", header=FLOATING_HEADER, comments="", fmt="%.12g")
     with open(os.path.join(folder, "Run.csv"), "w") as f:
-        f.write("case,model,particles,bodies,steps,physical_time_s,wall_time_s\n")
-        f.write("X,modified,1630,1,12345,2.0,%g\n" % wall_time)
+        if exit_status is None:
+            f.write("case,model,particles,bodies,steps,physical_time_s,wall_time_s\n")
+            f.write("X,modified,1630,1,12345,2.0,%g\n" % wall_time)
+        else:
+            f.write("case,model,particles,bodies,steps,physical_time_s,wall_time_s,exit_status\n")
+            f.write("X,modified,1630,1,12345,2.0,%g,%s\n" % (wall_time, exit_status))
 
 
 class CompareDemTest(unittest.TestCase):
@@ -87,6 +93,61 @@ class CompareDemTest(unittest.TestCase):
         write_run(self.folder("ball_half"), th, until=0.9)
         r = cd.compare("BallBowl2D", {"m": self.folder("ball_half")}, th)
         self.assertAlmostEqual(r["runs"]["m"]["coverage"], 901 / 1801, delta=1e-12)
+
+    def landed_run(self, case, lead, rattle_at=None):
+        """The theory copied up to lead seconds before its landing, where the box lands: its
+        velocity drops to zero within one 1 ms row and it lies at the landing rotation; with
+        rattle_at, a velocity spike of 0.5 m/s over one row at that time as well."""
+        th = self.th[case]
+        run = {k: np.array(th[k]) for k in ("time", "cx", "cz", "vx", "vz", "roty")}
+        landed = run["time"] > th["t_landing"] - lead
+        for k in ("vx", "vz"):
+            run[k][landed] = 0.0
+        run["roty"][landed] = th["roty"][-1]
+        if rattle_at is not None:
+            i = int(np.searchsorted(run["time"], rattle_at))
+            run["vx"][i] += 0.5
+        return run
+
+    def test_box_compared_to_the_first_landing_and_landing_time_reported(self):
+        for case in ("BoxTopple2D", "BoxWall2D"):
+            th = self.th[case]
+            early = self.landed_run(case, lead=0.005)
+            r = cd.case_error(case, early, th)
+            # Up to its landing the run is the theory: no velocity error, landing 5 ms early
+            # (to one 1 ms row of the theory grid: the landing is the last row before the jump).
+            self.assertAlmostEqual(r["error_percent"], 0.0, delta=1e-9)
+            self.assertTrue(-6.0 - 1e-9 <= r["landing_error_ms"] <= -5.0, r["landing_error_ms"])
+            self.assertAlmostEqual(r["landing_error_percent"],
+                                   100 * r["landing_error_ms"] * 1e-3 / th["t_landing"])
+            self.assertAlmostEqual(r["compared_to_s"], r["landing_s"])
+            # The theory lands first (a run that is late): compared to the theory's landing.
+            late = {k: np.array(v) for k, v in early.items()}
+            late["vx"], late["vz"] = np.array(th["vx"]), np.array(th["vz"])
+            late["roty"] = np.array(th["roty"])
+            r = cd.case_error(case, late, th)
+            self.assertIsNone(r["landing_s"])
+            self.assertEqual(r["compared_to_s"], th["t_compare"])
+
+    def test_a_rattle_far_from_the_landing_rotation_is_no_landing(self):
+        th = self.th["BoxTopple2D"]
+        run = self.landed_run("BoxTopple2D", lead=0.005, rattle_at=0.05)
+        r = cd.case_error("BoxTopple2D", run, th)
+        self.assertTrue(-6.0 - 1e-9 <= r["landing_error_ms"] <= -5.0, r["landing_error_ms"])
+        self.assertGreater(r["error_percent"], 0.0)  # the spike itself is compared
+        # The same spike with the box already turned to the landing rotation is a landing.
+        run["roty"][1:] = th["roty"][-1]
+        self.assertAlmostEqual(cd.case_error("BoxTopple2D", run, th)["landing_s"], 0.05,
+                               delta=1.1e-3)
+
+    def test_smooth_motion_in_coarse_rows_is_no_landing(self):
+        for case in ("BoxTopple2D", "BoxWall2D"):
+            th = self.th[case]
+            folder = self.folder(case + "_coarse")
+            write_run(folder, th, every=50)  # 5 ms rows
+            r = cd.compare(case, {"m": folder}, th)["runs"]["m"]
+            self.assertIsNone(r["landing_s"])
+            self.assertLess(r["error_percent"], 0.5)
 
     def test_cli_png_json_and_theory_csv(self):
         th = self.th["BoxTopple2D"]
@@ -178,9 +239,14 @@ class CompareDemTest(unittest.TestCase):
             self.assertEqual(r["particles"], 1630)
         table = se.markdown(rows)
         self.assertEqual(len(table.strip().splitlines()), 5)
-        self.assertIn("| BoxWall2D | modified | 0.005 | - | - | - | - | missing |", table)
+        self.assertIn("| BoxWall2D | modified | 0.005 | - | - | - | - | missing | - |", table)
+        self.assertIn("| no landing |", table)
         # wall / simulated time: Run.csv's physical_time_s is 2.0 s
         self.assertIn("| BoxWall2D | modified | 0.02 | 1630 | 12345 | 50 | 25 |", table)
+        # A run that went unstable is marked with the time it stopped at.
+        write_run(se.run_dir(work, "BoxWall2D", 0.005, "modified"), th, exit_status="unstable")
+        rows = se.collect(["BoxWall2D"], [0.005], ["modified"], work, theories={"BoxWall2D": th})
+        self.assertIn("(unstable at t = 2 s)", se.markdown(rows))
         se.plot(rows, self.folder("sweep.png"))
         self.assertGreater(os.path.getsize(self.folder("sweep.png")), 1000)
 
