@@ -35,7 +35,19 @@ std::uint64_t ContactGrid::key(const CellCoord& c) {
            ((static_cast<std::uint64_t>(c.z) & kAxisMask) << (2 * kBitsPerAxis));
 }
 
-void ContactGrid::bin(const Vec3* pos, const std::vector<std::uint32_t>& indices) {
+ContactGrid::CellCoord ContactGrid::cellOfKey(std::uint64_t key) {
+    // Each 21-bit field sign-extended: the coordinate modulo 2^21, which key() maps to the
+    // same field, so the neighbours of the decoded cell have the keys of the original's.
+    const auto axis = [key](int shift) {
+        const auto v = static_cast<std::int64_t>((key >> shift) & kAxisMask);
+        constexpr std::int64_t half = std::int64_t{1} << (kBitsPerAxis - 1);
+        return v >= half ? v - 2 * half : v;
+    };
+    return {axis(0), axis(kBitsPerAxis), axis(2 * kBitsPerAxis)};
+}
+
+void ContactGrid::bin(const Vec3* pos, const std::vector<std::uint32_t>& indices,
+                      bool indexNeighbourhoods) {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(indices.size());
     for (std::size_t k = 0; k < indices.size(); ++k) {
         keyed[k] = {key(cellOf(pos[indices[k]])), indices[k]};
@@ -51,6 +63,54 @@ void ContactGrid::bin(const Vec3* pos, const std::vector<std::uint32_t>& indices
         }
         range.end = static_cast<std::uint32_t>(k + 1);
     }
+    indexed_ = false;
+    neighbourhoods_.clear();
+    neighbourRanges_.clear();
+    if (indexNeighbourhoods) {
+        this->indexNeighbourhoods();
+    }
+}
+
+void ContactGrid::indexNeighbourhoods() {
+    // The cells that have an occupied cell in their block: the occupied cells' blocks.
+    std::vector<CellCoord> occupied;
+    occupied.reserve(cells_.size());
+    for (const auto& cell : cells_) {
+        occupied.push_back(cellOfKey(cell.first));
+    }
+    const int yRange = is2D_ ? 0 : 1;
+    std::vector<std::uint64_t> active;
+    for (const CellCoord& c : occupied) {
+        for (int dx = -1; dx <= 1; ++dx) {
+            for (int dy = -yRange; dy <= yRange; ++dy) {
+                for (int dz = -1; dz <= 1; ++dz) {
+                    active.push_back(key({c.x + dx, c.y + dy, c.z + dz}));
+                }
+            }
+        }
+    }
+    std::sort(active.begin(), active.end());
+    active.erase(std::unique(active.begin(), active.end()), active.end());
+    // Each active cell's occupied neighbours, in the loop order of forEachCandidate. The cell's
+    // coordinate is recovered from its key (modulo 2^21 per axis, as key() itself), so the
+    // block found is the one a query in that cell visits.
+    for (const std::uint64_t a : active) {
+        const CellCoord c = cellOfKey(a);
+        Range& list = neighbourhoods_[a];
+        list.begin = static_cast<std::uint32_t>(neighbourRanges_.size());
+        for (int dx = -1; dx <= 1; ++dx) {
+            for (int dy = -yRange; dy <= yRange; ++dy) {
+                for (int dz = -1; dz <= 1; ++dz) {
+                    const auto found = cells_.find(key({c.x + dx, c.y + dy, c.z + dz}));
+                    if (found != cells_.end()) {
+                        neighbourRanges_.push_back(found->second);
+                    }
+                }
+            }
+        }
+        list.end = static_cast<std::uint32_t>(neighbourRanges_.size());
+    }
+    indexed_ = true;
 }
 
 }  // namespace blocksph::dem
@@ -86,7 +146,14 @@ ContactNeighbours::ContactNeighbours(const ParticleView& initial, double reach, 
                 break;  // DEM ignores the fluid (notes §8.2)
         }
     }
-    fixedGrid_.bin(initial.pos, fixed);
+    fixedGrid_.bin(initial.pos, fixed, /*indexNeighbourhoods=*/true);
+    const auto ofOneBody = [&](const std::vector<std::uint32_t>& list, int body) {
+        return std::all_of(list.begin(), list.end(),
+                           [&](std::uint32_t k) { return initial.body[k] == body; });
+    };
+    dynamicPartners_ =
+        !(!blockSpheres_.empty() && ofOneBody(blockSpheres_, initial.body[blockSpheres_.front()]) &&
+          ofOneBody(dynamicBoundaries_, initial.body[blockSpheres_.front()]));
 }
 
 void ContactNeighbours::rebin(const ParticleView& particles) {
@@ -94,7 +161,9 @@ void ContactNeighbours::rebin(const ParticleView& particles) {
         throw std::invalid_argument("dem: the particle count changed since the model was built");
     }
     checkParticleView(particles);
-    dynamicGrid_.bin(particles.pos, dynamicBoundaries_);
+    if (dynamicPartners_) {
+        dynamicGrid_.bin(particles.pos, dynamicBoundaries_);
+    }
 }
 
 void checkComputeArguments(std::size_t bodies, std::size_t expectedBodies, double dtForce) {

@@ -21,13 +21,30 @@ class ContactGrid {
     ContactGrid(double cellSize, bool is2D);
 
     /// Bins the particles listed in indices (into the array pos). Replaces what was binned.
-    void bin(const Vec3* pos, const std::vector<std::uint32_t>& indices);
+    /// With indexNeighbourhoods (for a grid binned once: the fixed particles), every cell whose
+    /// 3x3x3 block holds a particle also gets the list of that block's occupied cells, so a
+    /// query costs one lookup (none found: no candidates) instead of one per cell of the block.
+    void bin(const Vec3* pos, const std::vector<std::uint32_t>& indices,
+             bool indexNeighbourhoods = false);
 
     /// Calls visit(j) for every binned particle j in the cells around x (a superset of the
-    /// particles within cellSize of x), in a fixed order.
+    /// particles within cellSize of x), in a fixed order (the same with or without the index).
     template <class Visit>
     void forEachCandidate(const Vec3& x, Visit&& visit) const {
         const CellCoord c = cellOf(x);
+        if (indexed_) {
+            const auto found = neighbourhoods_.find(key(c));
+            if (found == neighbourhoods_.end()) {
+                return;
+            }
+            for (std::uint32_t r = found->second.begin; r < found->second.end; ++r) {
+                const Range& cell = neighbourRanges_[r];
+                for (std::uint32_t k = cell.begin; k < cell.end; ++k) {
+                    visit(sorted_[k]);
+                }
+            }
+            return;
+        }
         const int yRange = is2D_ ? 0 : 1;
         for (int dx = -1; dx <= 1; ++dx) {
             for (int dy = -yRange; dy <= yRange; ++dy) {
@@ -56,12 +73,20 @@ class ContactGrid {
     };
     CellCoord cellOf(const Vec3& x) const;
     static std::uint64_t key(const CellCoord& c);
+    static CellCoord cellOfKey(std::uint64_t key);
 
     double cellSize_ = 1;
     double inverseCellSize_ = 1;
     bool is2D_ = false;
+    void indexNeighbourhoods();
+
     std::vector<std::uint32_t> sorted_;  ///< particle indices sorted by (cell key, index)
     std::unordered_map<std::uint64_t, Range> cells_;
+    bool indexed_ = false;
+    /// Cell key -> range of neighbourRanges_: the occupied cells of its 3x3x3 block (3x1x3 in
+    /// 2D), in the visiting order of the loop in forEachCandidate.
+    std::unordered_map<std::uint64_t, Range> neighbourhoods_;
+    std::vector<Range> neighbourRanges_;
 };
 
 /// The DEM neighbour search of both models (design: fixed particles binned once, moving and
@@ -95,7 +120,9 @@ class ContactNeighbours {
             }
         };
         fixedGrid_.forEachCandidate(xi, filter);
-        dynamicGrid_.forEachCandidate(xi, filter);
+        if (dynamicPartners_) {
+            dynamicGrid_.forEachCandidate(xi, filter);
+        }
     }
 
     /// Floating particles with a body, in increasing index order.
@@ -108,6 +135,11 @@ class ContactNeighbours {
     std::size_t particleCount_ = 0;
     std::vector<std::uint32_t> blockSpheres_;
     std::vector<std::uint32_t> dynamicBoundaries_;  ///< moving and floating, index order
+    /// False when every moving or floating particle belongs to the one body all block spheres
+    /// belong to (a single block over fixed walls: the DEM-only validation cases), so the
+    /// dynamic grid could only return the sphere's own body: it is then neither binned nor
+    /// searched (the search was most of a DEM-only step, doc/performance.md).
+    bool dynamicPartners_ = true;
     ContactGrid fixedGrid_;
     ContactGrid dynamicGrid_;
 };

@@ -86,6 +86,19 @@ TEST(ContactLaw, PrintableNames) {
     EXPECT_STREQ(toString(DampingFormula::DualSphysicsPi), "dualsphysics-pi");
 }
 
+// Brute-force partners of block sphere i (non-fluid, another body or none, within reach).
+std::set<std::uint32_t> bruteForcePartners(const test::Scene& scene, std::uint32_t i,
+                                           double reach) {
+    std::set<std::uint32_t> expected;
+    for (std::uint32_t j = 0; j < scene.pos.size(); ++j) {
+        if (scene.type[j] != ParticleType::Fluid && scene.body[j] != scene.body[i] &&
+            (scene.pos[i] - scene.pos[j]).norm() < reach) {
+            expected.insert(j);
+        }
+    }
+    return expected;
+}
+
 // The grid finds exactly the brute-force set of partners within reach, in 2D and 3D.
 TEST(ContactGrid, PartnersEqualBruteForce) {
     for (bool is2D : {false, true}) {
@@ -117,14 +130,79 @@ TEST(ContactGrid, PartnersEqualBruteForce) {
                 EXPECT_NEAR(r, rij.norm(), 1e-15);
                 EXPECT_TRUE(found.insert(j).second) << "visited twice";
             });
-            std::set<std::uint32_t> expected;
-            for (std::uint32_t j = 0; j < view.n; ++j) {
-                if (scene.type[j] != ParticleType::Fluid && scene.body[j] != scene.body[i] &&
-                    (scene.pos[i] - scene.pos[j]).norm() < reach) {
-                    expected.insert(j);
-                }
+            EXPECT_EQ(found, bruteForcePartners(scene, i, reach))
+                << "sphere " << i << (is2D ? " 2D" : " 3D");
+        }
+    }
+}
+
+// One body over fixed walls (the DEM-only cases: the dynamic grid is skipped, it could only
+// hold the body itself) and the same body with a moving particle beside it (the dynamic grid is
+// searched again): the brute-force partners either way.
+TEST(ContactGrid, OneBodySkipsOnlyItsOwnSpheres) {
+    for (bool withMoving : {false, true}) {
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<double> coord(-0.04, 0.04);
+        test::Scene scene;
+        scene.addBody(1.0, Vec3::Zero());
+        for (int k = 0; k < 300; ++k) {
+            const Vec3 x(coord(rng), coord(rng), coord(rng));
+            if (k % 3 == 0) {
+                scene.addFixed(x, Vec3::UnitZ());
+            } else {
+                scene.addSphere(0, x);
             }
-            EXPECT_EQ(found, expected) << "sphere " << i << (is2D ? " 2D" : " 3D");
+        }
+        if (withMoving) {
+            scene.addParticle(scene.pos[1] + Vec3(0.5 * test::kDp, 0, 0), ParticleType::Moving,
+                              Vec3::UnitX(), 0.5 * test::kDp, -1, 1);
+        }
+        const ParticleView view = scene.view();
+        const double reach = 1.5 * test::kDp;
+        ContactNeighbours neighbours(view, reach, false);
+        neighbours.rebin(view);
+        bool movingFound = false;
+        for (std::uint32_t i : neighbours.blockSpheres()) {
+            std::set<std::uint32_t> found;
+            neighbours.forEachPartner(view, i, [&](std::uint32_t j, const Vec3&, double) {
+                found.insert(j);
+                movingFound = movingFound || scene.type[j] == ParticleType::Moving;
+            });
+            EXPECT_EQ(found, bruteForcePartners(scene, i, reach)) << "sphere " << i;
+        }
+        EXPECT_EQ(movingFound, withMoving);
+    }
+}
+
+// The neighbourhood index of a grid binned once visits the same candidates in the same order
+// as the cell-by-cell loop, near the origin and 20 km away (cell coordinates beyond 2^20, where
+// the keys wrap modulo 2^21), in 2D and 3D.
+TEST(ContactGrid, NeighbourhoodIndexVisitsTheSameSequence) {
+    for (bool is2D : {false, true}) {
+        for (double offset : {0.0, 2.0e4, -2.0e4}) {
+            std::mt19937 rng(5);
+            std::uniform_real_distribution<double> coord(-0.05, 0.05);
+            std::vector<Vec3> pos;
+            for (int k = 0; k < 500; ++k) {
+                pos.emplace_back(offset + coord(rng), is2D ? 0.0 : coord(rng), coord(rng));
+            }
+            std::vector<std::uint32_t> all(pos.size());
+            for (std::uint32_t k = 0; k < all.size(); ++k) {
+                all[k] = k;
+            }
+            const double cell = 1.5 * test::kDp;
+            ContactGrid plain(cell, is2D), indexed(cell, is2D);
+            plain.bin(pos.data(), all);
+            indexed.bin(pos.data(), all, /*indexNeighbourhoods=*/true);
+            for (int q = 0; q < 300; ++q) {
+                // Queries inside the cloud and up to two cells outside it.
+                const Vec3 x(offset + 1.6 * coord(rng), is2D ? 0.0 : 1.6 * coord(rng),
+                             1.6 * coord(rng));
+                std::vector<std::uint32_t> a, b;
+                plain.forEachCandidate(x, [&](std::uint32_t j) { a.push_back(j); });
+                indexed.forEachCandidate(x, [&](std::uint32_t j) { b.push_back(j); });
+                ASSERT_EQ(a, b) << "query " << q << " offset " << offset << (is2D ? " 2D" : " 3D");
+            }
         }
     }
 }
