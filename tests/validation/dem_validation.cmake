@@ -32,3 +32,17 @@ add_test(NAME dem.validation.BoxTopple2D
                  $<TARGET_FILE:blocksph> ${PROJECT_SOURCE_DIR} BoxTopple2D 0.02 0.02 3.0
                  ${PROJECT_BINARY_DIR}/test_work/dem/BoxTopple2D 1.25 100 2)
 set_tests_properties(dem.validation.BoxTopple2D PROPERTIES TIMEOUT 300)
+# The same checks at dp = 0.005, where the multi-sphere corner is most compliant (BoxTopple2D's
+# landing lead grows with resolution: -10 / -14 / -17 ms at dp 0.02 / 0.01 / 0.005), measured
+# modified 2.53 %, landing -17.2 ms (-1.54 %) and BoxWall2D 0.32 %, -0.4 ms; the original is run
+# at dp 0.02 only (recorded by the tests above). About 3 s of runs each on an idle machine.
+add_test(NAME dem.validation.BoxWall2D.dp0.005
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/check_dem_case.sh $<TARGET_FILE:gencase>
+                 $<TARGET_FILE:blocksph> ${PROJECT_SOURCE_DIR} BoxWall2D 0.005 0.02 3.0
+                 ${PROJECT_BINARY_DIR}/test_work/dem/BoxWall2D_dp0.005 0.7 100 2)
+set_tests_properties(dem.validation.BoxWall2D.dp0.005 PROPERTIES TIMEOUT 300)
+add_test(NAME dem.validation.BoxTopple2D.dp0.005
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/check_dem_case.sh $<TARGET_FILE:gencase>
+                 $<TARGET_FILE:blocksph> ${PROJECT_SOURCE_DIR} BoxTopple2D 0.005 0.02 3.0
+                 ${PROJECT_BINARY_DIR}/test_work/dem/BoxTopple2D_dp0.005 1.25 100 2)
+set_tests_properties(dem.validation.BoxTopple2D.dp0.005 PROPERTIES TIMEOUT 300)
