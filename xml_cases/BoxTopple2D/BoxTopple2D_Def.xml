@@ -87,7 +87,7 @@
             <parameter key="RigidAlgorithm" value="2" comment="DEM" />
             <parameter key="DemModel" value="modified" comment="original | modified" />
             <parameter key="TimeMax" value="2" comment="the theory lands at 1.144 s" />
-            <parameter key="DtMin" value="1e-7" comment="s: the stiff contacts need steps down to 6e-6 s while the pivot slips; the default 0.05 h/c0 (2.2e-5 s at dp 0.02) would raise them" />
+            <parameter key="DtMin" value="1e-7" comment="s: the stiff contacts need steps of 1e-5 to 2e-5 s while the pivot slips and about 5e-6 s at the landing; the default 0.05 h/c0 (2.2e-5 s at dp 0.02) would raise them" />
             <parameter key="TimeOut" value="0.005" />
             <parameter key="TimeOutExtra" value="0.0005" comment="body history every 0.5 ms: the comparison interpolates it linearly, and at 5 ms the landing (a velocity jump inside one interval) alone gave 5-6 % of error" />
         </parameters>
