@@ -46,3 +46,12 @@ add_test(NAME dem.validation.BoxTopple2D.dp0.005
                  $<TARGET_FILE:blocksph> ${PROJECT_SOURCE_DIR} BoxTopple2D 0.005 0.02 3.0
                  ${PROJECT_BINARY_DIR}/test_work/dem/BoxTopple2D_dp0.005 1.25 100 2)
 set_tests_properties(dem.validation.BoxTopple2D.dp0.005 PROPERTIES TIMEOUT 300)
+# BoxTopple2D tends to the rigid theory as the contacts stiffen: at dp = 0.02 and E = 1e10, 1e11,
+# 1e12 Pa the velocity error (6.2 / 3.1 / 1.46 %) and the landing lead (41.6 / 20.6 / 10.1 ms) are
+# each divided by 2.0-2.1 per decade; the test allows 1.6-2.7 (doc/validation.md "Contact
+# stiffness"). About 2 s of runs and 5 s of reference on an idle machine.
+add_test(NAME dem.validation.BoxTopple2D.stiffness
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/check_stiffness_series.sh
+                 $<TARGET_FILE:gencase> $<TARGET_FILE:blocksph> ${PROJECT_SOURCE_DIR} 0.02
+                 ${PROJECT_BINARY_DIR}/test_work/dem/BoxTopple2D_stiffness 1.6 2.7 1e10 1e11 1e12)
+set_tests_properties(dem.validation.BoxTopple2D.stiffness PROPERTIES TIMEOUT 300)
