@@ -66,6 +66,7 @@ void ContactGrid::bin(const Vec3* pos, const std::vector<std::uint32_t>& indices
     indexed_ = false;
     neighbourhoods_.clear();
     neighbourRanges_.clear();
+    activeBits_.clear();
     if (indexNeighbourhoods) {
         this->indexNeighbourhoods();
     }
@@ -110,7 +111,41 @@ void ContactGrid::indexNeighbourhoods() {
         }
         list.end = static_cast<std::uint32_t>(neighbourRanges_.size());
     }
+    buildActiveMap(active);
     indexed_ = true;
+}
+
+void ContactGrid::buildActiveMap(const std::vector<std::uint64_t>& active) {
+    activeBits_.clear();
+    if (active.empty()) {
+        return;
+    }
+    std::vector<CellCoord> cells;
+    cells.reserve(active.size());
+    for (const std::uint64_t a : active) {
+        cells.push_back(cellOfKey(a));
+    }
+    activeMin_ = activeMax_ = cells.front();
+    for (const CellCoord& c : cells) {
+        activeMin_ = {std::min(activeMin_.x, c.x), std::min(activeMin_.y, c.y),
+                      std::min(activeMin_.z, c.z)};
+        activeMax_ = {std::max(activeMax_.x, c.x), std::max(activeMax_.y, c.y),
+                      std::max(activeMax_.z, c.z)};
+    }
+    const auto extent = [](std::int64_t lo, std::int64_t hi) {
+        return static_cast<std::uint64_t>(hi - lo + 1);
+    };
+    const std::uint64_t nx = extent(activeMin_.x, activeMax_.x);
+    const std::uint64_t ny = extent(activeMin_.y, activeMax_.y);
+    const std::uint64_t nz = extent(activeMin_.z, activeMax_.z);
+    if (nx > kMaxActiveMapCells / ny || nx * ny > kMaxActiveMapCells / nz) {
+        return;  // too large a box: every query goes to the hash map
+    }
+    activeBits_.assign((nx * ny * nz + 63) / 64, 0);
+    for (const CellCoord& c : cells) {
+        const std::uint64_t bit = activeBit(c);
+        activeBits_[bit >> 6] |= std::uint64_t{1} << (bit & 63);
+    }
 }
 
 }  // namespace blocksph::dem

@@ -33,7 +33,11 @@ class ContactGrid {
     void forEachCandidate(const Vec3& x, Visit&& visit) const {
         const CellCoord c = cellOf(x);
         if (indexed_) {
-            const auto found = neighbourhoods_.find(key(c));
+            const std::uint64_t k = key(c);
+            if (!maybeActive(k)) {
+                return;
+            }
+            const auto found = neighbourhoods_.find(k);
             if (found == neighbourhoods_.end()) {
                 return;
             }
@@ -62,6 +66,8 @@ class ContactGrid {
     }
 
     double cellSize() const { return cellSize_; }
+    /// Whether the index has its bit map of active cells (false: too large a box, or no index).
+    bool hasActiveMap() const { return !activeBits_.empty(); }
     std::size_t size() const { return sorted_.size(); }
 
   private:
@@ -79,6 +85,28 @@ class ContactGrid {
     double inverseCellSize_ = 1;
     bool is2D_ = false;
     void indexNeighbourhoods();
+    void buildActiveMap(const std::vector<std::uint64_t>& active);
+    /// False only if the cell of key k has no occupied cell in its block (exact: read from a
+    /// bit map over the active cells' bounding box; true when no map was built).
+    bool maybeActive(std::uint64_t k) const {
+        if (activeBits_.empty()) {
+            return true;
+        }
+        const CellCoord w = cellOfKey(k);  // the wrapped coordinate the map was built from
+        if (w.x < activeMin_.x || w.y < activeMin_.y || w.z < activeMin_.z || w.x > activeMax_.x ||
+            w.y > activeMax_.y || w.z > activeMax_.z) {
+            return false;
+        }
+        const std::uint64_t bit = activeBit(w);
+        return (activeBits_[bit >> 6] >> (bit & 63)) & 1u;
+    }
+    std::uint64_t activeBit(const CellCoord& w) const {
+        const auto nx = static_cast<std::uint64_t>(activeMax_.x - activeMin_.x + 1);
+        const auto ny = static_cast<std::uint64_t>(activeMax_.y - activeMin_.y + 1);
+        return static_cast<std::uint64_t>(w.x - activeMin_.x) +
+               nx * (static_cast<std::uint64_t>(w.y - activeMin_.y) +
+                     ny * static_cast<std::uint64_t>(w.z - activeMin_.z));
+    }
 
     std::vector<std::uint32_t> sorted_;  ///< particle indices sorted by (cell key, index)
     std::unordered_map<std::uint64_t, Range> cells_;
@@ -87,7 +115,15 @@ class ContactGrid {
     /// 2D), in the visiting order of the loop in forEachCandidate.
     std::unordered_map<std::uint64_t, Range> neighbourhoods_;
     std::vector<Range> neighbourRanges_;
+    /// One bit per cell of the active cells' bounding box (in wrapped coordinates): a query in
+    /// an inactive cell (the interior of a block, open water) is rejected without a hash
+    /// lookup. Empty when the box would exceed kMaxActiveMapCells.
+    std::vector<std::uint64_t> activeBits_;
+    CellCoord activeMin_{0, 0, 0}, activeMax_{-1, -1, -1};
 };
+
+/// Largest bounding box of active cells that gets a bit map (2^27 cells = 16 MiB).
+constexpr std::uint64_t kMaxActiveMapCells = std::uint64_t{1} << 27;
 
 /// The DEM neighbour search of both models (design: fixed particles binned once, moving and
 /// floating particles re-binned on every compute). For a block sphere i it visits the non-fluid

@@ -176,15 +176,20 @@ TEST(ContactGrid, OneBodySkipsOnlyItsOwnSpheres) {
 
 // The neighbourhood index of a grid binned once visits the same candidates in the same order
 // as the cell-by-cell loop, near the origin and 20 km away (cell coordinates beyond 2^20, where
-// the keys wrap modulo 2^21), in 2D and 3D.
+// the keys wrap modulo 2^21), in 2D and 3D; with a second cluster 10 m away in x, y and z the
+// active cells' box exceeds kMaxActiveMapCells in 3D (no bit map: every query goes to the hash
+// map) and not in 2D (a large, sparse map).
 TEST(ContactGrid, NeighbourhoodIndexVisitsTheSameSequence) {
     for (bool is2D : {false, true}) {
-        for (double offset : {0.0, 2.0e4, -2.0e4}) {
+        for (double offset : {0.0, 2.0e4, -2.0e4, -1.0}) {
+            const bool twoClusters = offset == -1.0;
             std::mt19937 rng(5);
             std::uniform_real_distribution<double> coord(-0.05, 0.05);
             std::vector<Vec3> pos;
             for (int k = 0; k < 500; ++k) {
-                pos.emplace_back(offset + coord(rng), is2D ? 0.0 : coord(rng), coord(rng));
+                const double shift = twoClusters && k % 2 ? 10.0 : (twoClusters ? 0.0 : offset);
+                pos.emplace_back(shift + coord(rng), is2D ? 0.0 : shift + coord(rng),
+                                 shift + coord(rng));
             }
             std::vector<std::uint32_t> all(pos.size());
             for (std::uint32_t k = 0; k < all.size(); ++k) {
@@ -194,10 +199,13 @@ TEST(ContactGrid, NeighbourhoodIndexVisitsTheSameSequence) {
             ContactGrid plain(cell, is2D), indexed(cell, is2D);
             plain.bin(pos.data(), all);
             indexed.bin(pos.data(), all, /*indexNeighbourhoods=*/true);
+            EXPECT_EQ(indexed.hasActiveMap(), !(twoClusters && !is2D));
+            EXPECT_FALSE(plain.hasActiveMap());
             for (int q = 0; q < 300; ++q) {
-                // Queries inside the cloud and up to two cells outside it.
-                const Vec3 x(offset + 1.6 * coord(rng), is2D ? 0.0 : 1.6 * coord(rng),
-                             1.6 * coord(rng));
+                // Queries inside the cloud(s) and up to two cells outside.
+                const double shift = twoClusters && q % 2 ? 10.0 : (twoClusters ? 0.0 : offset);
+                const Vec3 x(shift + 1.6 * coord(rng), is2D ? 0.0 : shift + 1.6 * coord(rng),
+                             shift + 1.6 * coord(rng));
                 std::vector<std::uint32_t> a, b;
                 plain.forEachCandidate(x, [&](std::uint32_t j) { a.push_back(j); });
                 indexed.forEachCandidate(x, [&](std::uint32_t j) { b.push_back(j); });
