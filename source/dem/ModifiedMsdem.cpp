@@ -7,6 +7,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/Parallel.h"
+
 namespace blocksph::dem {
 
 namespace {
@@ -107,8 +109,7 @@ void ModifiedMsdem::findSurfaceRecords(const ParticleView& particles) {
     for (ThreadBuffer& buffer : buffers_) {  // all of them: the team may be smaller than before
         buffer.records.clear();
     }
-#pragma omp parallel if (spheres.size() >= kMinParallelSpheres)
-    {
+    inParallelRegion(spheres.size() >= kMinParallelSpheres, [&] {
         ThreadBuffer& buffer = buffers_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(static)
         for (std::size_t s = 0; s < spheres.size(); ++s) {
@@ -173,7 +174,7 @@ void ModifiedMsdem::findSurfaceRecords(const ParticleView& particles) {
                 buffer.records.push_back(record);
             }
         }
-    }
+    });
     // Thread order = block-sphere index order with the static schedule: deterministic.
     records_.clear();
     for (const ThreadBuffer& buffer : buffers_) {
@@ -207,49 +208,53 @@ void ModifiedMsdem::computeNormalForces(const ParticleView& particles,
                                         const std::vector<BodyView>& bodies) {
     const double dp = setup_.dp;
     const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(records_.size());
-#pragma omp parallel for schedule(static) if (records_.size() >= kMinParallelRecords)
-    for (std::ptrdiff_t r = 0; r < count; ++r) {
-        SurfaceRecord& record = records_[static_cast<std::size_t>(r)];
-        const PartnerAggregate& aggregate = aggregates_[record.aggregate];
-        const PairLaw& law = laws_(particles.material[record.i], particles.material[record.j]);
-        const double mass = pairMass(bodies, particles.body[record.i], record.partnerBody);
-        record.dtLimit = std::numeric_limits<double>::infinity();
-        record.normalMagnitude = 0;
-        if (record.overlap > 0) {
-            const double reducedMass = mass / aggregate.contactSpheres;
-            const double damping = law.dampingFactor * std::sqrt(reducedMass * law.stiffness);
-            record.normalMagnitude =
-                record.weight * std::max(0.0, hertzNormalForce(law.stiffness, damping,
-                                                               record.overlap, record.normalSpeed));
-        }
-        if (record.overlap > -kNearContactGap * dp) {
-            // In contact or about to touch: the local Hertz stiffness 1.5 k sqrt(delta), taken
-            // at no less than a reference overlap, so that a block starting at zero overlap (or
-            // a resting contact, v_n -> 0: notes §8.3.5) still gets a finite step instead of
-            // falling a whole displacement-limited step into the contact.
-            const double sharedMass =
-                record.overlap > 0 ? mass / aggregate.contactSpheres : mass / aggregate.nearSpheres;
-            const double delta = std::max(record.overlap, kReferenceOverlap * dp);
-            const double localStiffness = kLocalStiffnessFactor * law.stiffness * std::sqrt(delta);
-            record.dtLimit = kStiffnessDtFactor * std::sqrt(sharedMass / localStiffness);
-        }
-        const double speed = std::abs(record.normalSpeed);
-        if (speed > 0 && (record.normalSpeed < 0 || record.overlap > 0)) {
-            // Approaching, or in an impact (compressing or rebounding): the Hertz collision
-            // time at this normal speed, with m* shared over every sphere of the body near that
-            // partner (>= the contacts, so conservative for a flat face about to land). The
-            // rebound needs it too: at small overlap the local-stiffness limit above is loose.
-            const double approachMass = mass / aggregate.nearSpheres;
-            const double collisionTime =
-                kHertzCollisionTimeCoefficient *
-                std::pow(approachMass / law.stiffness, kCollisionMassExponent) *
-                std::pow(speed, kCollisionSpeedExponent);
-            record.dtLimit = std::min(record.dtLimit, collisionTime / kStepsPerCollision);
-            if (record.normalSpeed < 0) {
-                record.dtLimit = std::min(record.dtLimit, kMaxClosingPerStep * dp / speed);
+    inParallelRegion(records_.size() >= kMinParallelRecords, [&] {
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t r = 0; r < count; ++r) {
+            SurfaceRecord& record = records_[static_cast<std::size_t>(r)];
+            const PartnerAggregate& aggregate = aggregates_[record.aggregate];
+            const PairLaw& law = laws_(particles.material[record.i], particles.material[record.j]);
+            const double mass = pairMass(bodies, particles.body[record.i], record.partnerBody);
+            record.dtLimit = std::numeric_limits<double>::infinity();
+            record.normalMagnitude = 0;
+            if (record.overlap > 0) {
+                const double reducedMass = mass / aggregate.contactSpheres;
+                const double damping = law.dampingFactor * std::sqrt(reducedMass * law.stiffness);
+                record.normalMagnitude =
+                    record.weight *
+                    std::max(0.0, hertzNormalForce(law.stiffness, damping, record.overlap,
+                                                   record.normalSpeed));
+            }
+            if (record.overlap > -kNearContactGap * dp) {
+                // In contact or about to touch: the local Hertz stiffness 1.5 k sqrt(delta), taken
+                // at no less than a reference overlap, so that a block starting at zero overlap (or
+                // a resting contact, v_n -> 0: notes §8.3.5) still gets a finite step instead of
+                // falling a whole displacement-limited step into the contact.
+                const double sharedMass = record.overlap > 0 ? mass / aggregate.contactSpheres
+                                                             : mass / aggregate.nearSpheres;
+                const double delta = std::max(record.overlap, kReferenceOverlap * dp);
+                const double localStiffness =
+                    kLocalStiffnessFactor * law.stiffness * std::sqrt(delta);
+                record.dtLimit = kStiffnessDtFactor * std::sqrt(sharedMass / localStiffness);
+            }
+            const double speed = std::abs(record.normalSpeed);
+            if (speed > 0 && (record.normalSpeed < 0 || record.overlap > 0)) {
+                // Approaching, or in an impact (compressing or rebounding): the Hertz collision
+                // time at this normal speed, with m* shared over every sphere of the body near that
+                // partner (>= the contacts, so conservative for a flat face about to land). The
+                // rebound needs it too: at small overlap the local-stiffness limit above is loose.
+                const double approachMass = mass / aggregate.nearSpheres;
+                const double collisionTime =
+                    kHertzCollisionTimeCoefficient *
+                    std::pow(approachMass / law.stiffness, kCollisionMassExponent) *
+                    std::pow(speed, kCollisionSpeedExponent);
+                record.dtLimit = std::min(record.dtLimit, collisionTime / kStepsPerCollision);
+                if (record.normalSpeed < 0) {
+                    record.dtLimit = std::min(record.dtLimit, kMaxClosingPerStep * dp / speed);
+                }
             }
         }
-    }
+    });
     for (const SurfaceRecord& record : records_) {  // serial: fixed summation order
         aggregates_[record.aggregate].normalForce += record.normalMagnitude * record.normal;
     }
@@ -337,74 +342,77 @@ void ModifiedMsdem::computeHoldingForces(const ParticleView& particles,
 void ModifiedMsdem::computeFriction(const ParticleView& particles,
                                     const std::vector<BodyView>& bodies, double dtForce) {
     const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(records_.size());
-#pragma omp parallel for schedule(static) if (records_.size() >= kMinParallelRecords)
-    for (std::ptrdiff_t r = 0; r < count; ++r) {
-        SurfaceRecord& record = records_[static_cast<std::size_t>(r)];
-        record.friction = Vec3::Zero();
-        record.isStatic = false;
-        if (!(record.overlap > 0)) {
-            continue;
-        }
-        const PartnerAggregate& aggregate = aggregates_[record.aggregate];
-        const BodyView& body = bodies[static_cast<std::size_t>(aggregate.body)];
-        const PairLaw& law = laws_(particles.material[record.i], particles.material[record.j]);
-        const Mat3 projector = Mat3::Identity() - record.normal * record.normal.transpose();
-        const double totalNormal = aggregate.normalForce.norm();
-        const double share = totalNormal > 0 ? record.normalMagnitude / totalNormal : 0.0;
-        // The tangential load the static friction cancels, shared by normal force (eq. 6):
-        // -F*_tau (paper), or minus the holding force of a rotating body (Contact mode).
-        const bool holdsContactPoint =
-            setup_.staticFriction == StaticFrictionMode::Contact && aggregate.partnerBody < 0;
-        const Vec3 trialTangential = holdsContactPoint
-                                         ? Vec3(-projector * aggregate.holdingForce * share)
-                                         : Vec3(projector * aggregate.trialForce * share);
-        // Slip at the contact point p on the virtual surface (the point the friction acts at):
-        // the rigid velocity there, so the slip damping below is dissipative for rolling and
-        // rocking too (the sphere centre's velocity differs from p's by omega x (p - x_i)).
-        const Vec3 contactPoint = contactPointOf(particles, record);
-        const Vec3 slipVelocity =
-            projector * (rigidVelocityAt(bodies, aggregate.body, contactPoint) -
-                         partnerVelocityAt(particles, bodies, record, contactPoint));
-        const double slipSpeed = slipVelocity.norm();
-        const double staticCap = law.staticFriction * record.normalMagnitude;
-        if (trialTangential.norm() < staticCap && slipSpeed < setup_.staticSpeedThreshold) {
-            // eq. 7, static: cancel the trial force and damp the residual slip.
-            Vec3 friction = -trialTangential;
-            // The slip to damp is that of the state these forces advance (BodyView).
-            const Vec3 arm = contactPoint - body.center;
-            const Vec3 dampedSlip =
-                body.advancesOtherState
-                    ? Vec3(projector *
-                           (body.advancedLinearVelocity + body.advancedAngularVelocity.cross(arm) -
-                            partnerVelocityAt(particles, bodies, record, contactPoint)))
-                    : slipVelocity;
-            const double dampedSpeed = dampedSlip.norm();
-            if (dampedSpeed > 0) {
-                const Vec3 direction = dampedSlip / dampedSpeed;
-                const Vec3 armCrossT = arm.cross(direction);
-                const double inverseMass =
-                    1.0 / body.mass + armCrossT.dot(body.inverseInertiaWorld * armCrossT);
-                const double effectiveMass = 1.0 / inverseMass / aggregate.contactSpheres;
-                friction -= kStaticSlipDamping * effectiveMass / dtForce * dampedSlip;
+    inParallelRegion(records_.size() >= kMinParallelRecords, [&] {
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t r = 0; r < count; ++r) {
+            SurfaceRecord& record = records_[static_cast<std::size_t>(r)];
+            record.friction = Vec3::Zero();
+            record.isStatic = false;
+            if (!(record.overlap > 0)) {
+                continue;
             }
-            const double magnitude = friction.norm();
-            if (magnitude > staticCap) {
-                friction *= staticCap / magnitude;  // the cap binds: kinetic this step
-            } else {
-                record.isStatic = true;
+            const PartnerAggregate& aggregate = aggregates_[record.aggregate];
+            const BodyView& body = bodies[static_cast<std::size_t>(aggregate.body)];
+            const PairLaw& law = laws_(particles.material[record.i], particles.material[record.j]);
+            const Mat3 projector = Mat3::Identity() - record.normal * record.normal.transpose();
+            const double totalNormal = aggregate.normalForce.norm();
+            const double share = totalNormal > 0 ? record.normalMagnitude / totalNormal : 0.0;
+            // The tangential load the static friction cancels, shared by normal force (eq. 6):
+            // -F*_tau (paper), or minus the holding force of a rotating body (Contact mode).
+            const bool holdsContactPoint =
+                setup_.staticFriction == StaticFrictionMode::Contact && aggregate.partnerBody < 0;
+            const Vec3 trialTangential = holdsContactPoint
+                                             ? Vec3(-projector * aggregate.holdingForce * share)
+                                             : Vec3(projector * aggregate.trialForce * share);
+            // Slip at the contact point p on the virtual surface (the point the friction acts at):
+            // the rigid velocity there, so the slip damping below is dissipative for rolling and
+            // rocking too (the sphere centre's velocity differs from p's by omega x (p - x_i)).
+            const Vec3 contactPoint = contactPointOf(particles, record);
+            const Vec3 slipVelocity =
+                projector * (rigidVelocityAt(bodies, aggregate.body, contactPoint) -
+                             partnerVelocityAt(particles, bodies, record, contactPoint));
+            const double slipSpeed = slipVelocity.norm();
+            const double staticCap = law.staticFriction * record.normalMagnitude;
+            if (trialTangential.norm() < staticCap && slipSpeed < setup_.staticSpeedThreshold) {
+                // eq. 7, static: cancel the trial force and damp the residual slip.
+                Vec3 friction = -trialTangential;
+                // The slip to damp is that of the state these forces advance (BodyView).
+                const Vec3 arm = contactPoint - body.center;
+                const Vec3 dampedSlip =
+                    body.advancesOtherState
+                        ? Vec3(projector *
+                               (body.advancedLinearVelocity +
+                                body.advancedAngularVelocity.cross(arm) -
+                                partnerVelocityAt(particles, bodies, record, contactPoint)))
+                        : slipVelocity;
+                const double dampedSpeed = dampedSlip.norm();
+                if (dampedSpeed > 0) {
+                    const Vec3 direction = dampedSlip / dampedSpeed;
+                    const Vec3 armCrossT = arm.cross(direction);
+                    const double inverseMass =
+                        1.0 / body.mass + armCrossT.dot(body.inverseInertiaWorld * armCrossT);
+                    const double effectiveMass = 1.0 / inverseMass / aggregate.contactSpheres;
+                    friction -= kStaticSlipDamping * effectiveMass / dtForce * dampedSlip;
+                }
+                const double magnitude = friction.norm();
+                if (magnitude > staticCap) {
+                    friction *= staticCap / magnitude;  // the cap binds: kinetic this step
+                } else {
+                    record.isStatic = true;
+                }
+                record.friction = friction;
+                continue;
             }
-            record.friction = friction;
-            continue;
+            // eq. 7, kinetic: Coulomb against the slip (against the trial force when not slipping).
+            const double kineticMagnitude = law.kineticFriction * record.normalMagnitude;
+            const double trialNorm = trialTangential.norm();
+            if (slipSpeed > 0) {
+                record.friction = -kineticMagnitude / slipSpeed * slipVelocity;
+            } else if (trialNorm > 0) {
+                record.friction = -kineticMagnitude / trialNorm * trialTangential;
+            }
         }
-        // eq. 7, kinetic: Coulomb against the slip (against the trial force when not slipping).
-        const double kineticMagnitude = law.kineticFriction * record.normalMagnitude;
-        const double trialNorm = trialTangential.norm();
-        if (slipSpeed > 0) {
-            record.friction = -kineticMagnitude / slipSpeed * slipVelocity;
-        } else if (trialNorm > 0) {
-            record.friction = -kineticMagnitude / trialNorm * trialTangential;
-        }
-    }
+    });
 }
 
 // Serial sums in record order: bodies, particles, states, limits.

@@ -7,6 +7,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/Parallel.h"
+
 namespace blocksph::dem {
 
 namespace {
@@ -39,8 +41,7 @@ void OriginalMsdem::compute(const ParticleView& particles, const std::vector<Bod
         buffer.maxOverlap = 0;
     }
 
-#pragma omp parallel if (spheres.size() >= kMinParallelSpheres)
-    {
+    inParallelRegion(spheres.size() >= kMinParallelSpheres, [&] {
         ThreadBuffer& buffer = buffers_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(static)
         for (std::size_t s = 0; s < spheres.size(); ++s) {
@@ -88,7 +89,7 @@ void OriginalMsdem::compute(const ParticleView& particles, const std::vector<Bod
                     }
                 });
         }
-    }
+    });
 
     // Serial reduction in thread order = block-sphere index order: identical for any thread count.
     int lastSphere = -1;

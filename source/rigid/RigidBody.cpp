@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/Parallel.h"
+
 namespace blocksph::rigid {
 namespace {
 
@@ -239,12 +241,14 @@ void placeParticles(const BodyState& state, const std::vector<Vec3>& offsets, Ve
     const Vec3 velocity = state.linearVelocity;
     const Vec3 omega = state.angularVelocity;
     const auto count = static_cast<std::ptrdiff_t>(offsets.size());
-#pragma omp parallel for schedule(static) if (count >= kParallelParticleThreshold)
-    for (std::ptrdiff_t i = 0; i < count; ++i) {
-        const Vec3 arm = rotation * offsets[static_cast<std::size_t>(i)];
-        positions[i] = center + arm;
-        velocities[i] = (velocity + omega.cross(arm)).cast<float>();
-    }
+    inParallelRegion(count >= kParallelParticleThreshold, [&] {
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t i = 0; i < count; ++i) {
+            const Vec3 arm = rotation * offsets[static_cast<std::size_t>(i)];
+            positions[i] = center + arm;
+            velocities[i] = (velocity + omega.cross(arm)).cast<float>();
+        }
+    });
 }
 
 }  // namespace blocksph::rigid
