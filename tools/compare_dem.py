@@ -248,16 +248,20 @@ def plot(case, runs, th, png, mk=None):
         ax.legend(loc="upper center", ncol=4, fontsize=8)
     else:
         fig, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+        landings = {label: run_landing_time(d, th) for label, d in data.items()}
         for ax, comp in zip(axes, ("vx", "vz")):
             ax.plot(th["time"], th[comp], "k-", lw=3, alpha=0.6, label="theory")
             for label, d in data.items():
                 color, ls = MODEL_STYLES.get(label, (None, ":"))
-                ax.plot(d["time"], d[comp], color=color, ls=ls, label=label)
+                line, = ax.plot(d["time"], d[comp], color=color, ls=ls, label=label)
+                if landings[label] is not None:
+                    ax.axvline(landings[label], color=line.get_color(), lw=0.8, ls=":")
             ax.axvline(th["t_compare"], color="0.6", lw=0.8)
             ax.set_ylabel("%s (m/s)" % comp)
             ax.grid(alpha=0.3)
         axes[0].legend(fontsize=8)
-        axes[0].set_title("%s: centroid velocity (line: theory landing)" % case)
+        axes[0].set_title("%s: centroid velocity (grey line: theory landing; dotted: each run's)"
+                          % case)
         axes[1].set_xlabel("t (s)")
         axes[1].set_xlim(0, 1.25 * th["t_compare"])
     fig.tight_layout()
