@@ -58,6 +58,10 @@ IMPACT_ACCELERATION = 20.0 * 9.81  # m/s^2
 # the theory's turn at its landing (90 deg in BoxTopple2D, 60 in BoxWall2D); the modified runs
 # meet the floor within 0.2 deg of it.
 LANDING_ROTATION_TOLERANCE = 10.0
+# s: box runs with coarser output rows get a warning: over a row longer than this a landing's
+# velocity jump (2.5 m/s in BoxTopple2D) is no longer a 20 g change (TimeOutExtra 0.5 ms is the
+# cases' choice).
+MAX_BOX_ROW_SPACING = 0.005
 MODEL_STYLES = {"original": ("tab:red", "--"), "modified": ("tab:blue", "-")}
 
 
@@ -208,6 +212,10 @@ def case_error(case, run, th):
            "metric": "RMS centroid velocity error to the first landing, % of the theory's peak "
                      "speed",
            "landing_error_ms": None, "landing_error_percent": None}
+    spacing = float(np.median(np.diff(run["time"]))) if len(run["time"]) > 1 else 0.0
+    if spacing > MAX_BOX_ROW_SPACING * (1.0 + 1e-6):  # rows of exactly 5 ms pass
+        out["warning"] = ("output rows every %.3g s: a landing may go unseen (rows of at most "
+                          "%g s, TimeOutExtra, are needed)" % (spacing, MAX_BOX_ROW_SPACING))
     if landing is not None and th.get("t_landing") is not None:
         out["landing_error_ms"] = 1e3 * (landing - th["t_landing"])
         out["landing_error_percent"] = 100.0 * (landing - th["t_landing"]) / th["t_landing"]
@@ -319,6 +327,8 @@ def main(argv=None):
             else:
                 note += "no landing in the run"
         print("  %-10s %8.3f %%%s" % (label, r["error_percent"], note))
+        if r.get("warning"):
+            print("  %-10s warning: %s" % ("", r["warning"]))
     if a.json:
         with open(a.json, "w") as f:
             json.dump(result, f, indent=2)

@@ -144,10 +144,15 @@ class CompareDemTest(unittest.TestCase):
         for case in ("BoxTopple2D", "BoxWall2D"):
             th = self.th[case]
             folder = self.folder(case + "_coarse")
-            write_run(folder, th, every=50)  # 5 ms rows
+            write_run(folder, th, every=5)  # 5 ms rows (the theory grid is 1 ms)
             r = cd.compare(case, {"m": folder}, th)["runs"]["m"]
             self.assertIsNone(r["landing_s"])
             self.assertLess(r["error_percent"], 0.5)
+            self.assertNotIn("warning", r)
+            # 10 ms rows: too coarse to see a landing for sure, and said so.
+            write_run(folder, th, every=10)
+            r = cd.compare(case, {"m": folder}, th)["runs"]["m"]
+            self.assertIn("TimeOutExtra", r["warning"])
 
     def test_cli_png_json_and_theory_csv(self):
         th = self.th["BoxTopple2D"]
