@@ -182,13 +182,22 @@ ContactNeighbours::ContactNeighbours(const ParticleView& initial, double reach, 
         }
     }
     fixedGrid_.bin(initial.pos, fixed, /*indexNeighbourhoods=*/true);
-    const auto ofOneBody = [&](const std::vector<std::uint32_t>& list, int body) {
-        return std::all_of(list.begin(), list.end(),
-                           [&](std::uint32_t k) { return initial.body[k] == body; });
+    // A moving or floating particle is binned only if some block sphere can have it as a
+    // partner, i.e. belongs to another body (or to none): with a single block, its own spheres
+    // are left out and the grid holds the moving boundaries alone (empty without them: neither
+    // binned nor searched). The partners and their order are those of binning them all.
+    std::vector<int> blockBodies;
+    for (const std::uint32_t k : blockSpheres_) {
+        if (std::find(blockBodies.begin(), blockBodies.end(), initial.body[k]) == blockBodies.end())
+            blockBodies.push_back(initial.body[k]);
+    }
+    const auto canBePartner = [&](std::uint32_t k) {
+        return blockBodies.size() > 1 ||
+               (blockBodies.size() == 1 && blockBodies[0] != initial.body[k]);
     };
-    dynamicPartners_ =
-        !(!blockSpheres_.empty() && ofOneBody(blockSpheres_, initial.body[blockSpheres_.front()]) &&
-          ofOneBody(dynamicBoundaries_, initial.body[blockSpheres_.front()]));
+    dynamicBoundaries_.erase(std::remove_if(dynamicBoundaries_.begin(), dynamicBoundaries_.end(),
+                                            [&](std::uint32_t k) { return !canBePartner(k); }),
+                             dynamicBoundaries_.end());
 }
 
 void ContactNeighbours::rebin(const ParticleView& particles) {
@@ -196,7 +205,7 @@ void ContactNeighbours::rebin(const ParticleView& particles) {
         throw std::invalid_argument("dem: the particle count changed since the model was built");
     }
     checkParticleView(particles);
-    if (dynamicPartners_) {
+    if (!dynamicBoundaries_.empty()) {
         dynamicGrid_.bin(particles.pos, dynamicBoundaries_);
     }
 }

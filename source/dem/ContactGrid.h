@@ -125,8 +125,8 @@ class ContactGrid {
 /// Largest bounding box of active cells that gets a bit map (2^27 cells = 16 MiB).
 constexpr std::uint64_t kMaxActiveMapCells = std::uint64_t{1} << 27;
 
-/// The DEM neighbour search of both models (design: fixed particles binned once, moving and
-/// floating particles re-binned on every compute). For a block sphere i it visits the non-fluid
+/// The DEM neighbour search of both models (design: fixed particles binned once, the moving and
+/// floating particles that can be a partner re-binned on every compute). For a block sphere i it visits the non-fluid
 /// particles j of other bodies (or of no body) with |x_i - x_j| < reach.
 class ContactNeighbours {
   public:
@@ -156,7 +156,7 @@ class ContactNeighbours {
             }
         };
         fixedGrid_.forEachCandidate(xi, filter);
-        if (dynamicPartners_) {
+        if (!dynamicBoundaries_.empty()) {
             dynamicGrid_.forEachCandidate(xi, filter);
         }
     }
@@ -170,12 +170,9 @@ class ContactNeighbours {
     double reach_ = 0;
     std::size_t particleCount_ = 0;
     std::vector<std::uint32_t> blockSpheres_;
-    std::vector<std::uint32_t> dynamicBoundaries_;  ///< moving and floating, index order
-    /// False when every moving or floating particle belongs to the one body all block spheres
-    /// belong to (a single block over fixed walls: the DEM-only validation cases), so the
-    /// dynamic grid could only return the sphere's own body: it is then neither binned nor
-    /// searched (the search was most of a DEM-only step, doc/performance.md).
-    bool dynamicPartners_ = true;
+    /// Moving and floating particles that can be some block sphere's partner (another body's
+    /// or none), index order; re-binned on every compute.
+    std::vector<std::uint32_t> dynamicBoundaries_;
     ContactGrid fixedGrid_;
     ContactGrid dynamicGrid_;
 };

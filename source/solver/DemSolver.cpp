@@ -340,14 +340,8 @@ void DemSolver::step(double stopTime) {
     dem::ContactResult resultC;
     std::vector<BodyForces> forcesC;
     std::vector<rigid::BodyAccelerations> accP;
-    std::vector<rigid::BodyState> corrected;
-    try {
-        corrected = symplecticStep(states_, time_, dt, nullptr, forcesC, resultC, accP);
-    } catch (...) {
-        placeAll(states_);  // the particles go back to the last good state
-        throw;
-    }
-    states_ = std::move(corrected);
+    states_ = placedBackIfThrows(
+        [&] { return symplecticStep(states_, time_, dt, nullptr, forcesC, resultC, accP); });
     placeAll(states_);
     forces_ = std::move(forcesC);
     const double contactLimit = std::min(scratch_.dtLimit, resultC.dtLimit);
@@ -362,25 +356,30 @@ std::vector<rigid::BodyState> DemSolver::symplecticStep(
     const std::vector<rigid::BodyState>& s, double t, double h, const std::vector<FluidLoad>* fluid,
     std::vector<BodyForces>& forces, dem::ContactResult& contact,
     std::vector<rigid::BodyAccelerations>& acc) {
-    const std::size_t nb = run_.bodies.size();
     // Predictor: forces at s over h/2, the state at t + h/2.
     std::vector<BodyForces> forcesN;
     evaluate(s, t, 0.5 * h, scratch_, forcesN, nullptr, fluid);
     checkOverlap(scratch_, t, "predictor");
-    const auto accN = accelerations(s, forcesN);
-    std::vector<rigid::BodyState> predicted(nb), corrected(nb);
-    for (std::size_t i = 0; i < nb; ++i)
-        predicted[i] = rigid::predictState(s[i], accN[i], h, run_.bodies[i].body.constraints());
+    const std::vector<rigid::BodyState> predicted =
+        advanceAll(s, accelerations(s, forcesN), h, rigid::predictState);
     checkState(predicted, t + 0.5 * h);
     // Corrector: forces at the predicted state over h, update from s.
     placeAll(predicted);
     evaluate(predicted, t + 0.5 * h, h, contact, forces, &s, fluid);
     checkOverlap(contact, t + 0.5 * h, "corrector");
     acc = accelerations(predicted, forces);
-    for (std::size_t i = 0; i < nb; ++i)
-        corrected[i] = rigid::correctState(s[i], acc[i], h, run_.bodies[i].body.constraints());
+    std::vector<rigid::BodyState> corrected = advanceAll(s, acc, h, rigid::correctState);
     checkState(corrected, t + h);
     return corrected;
+}
+
+std::vector<rigid::BodyState> DemSolver::advanceAll(
+    const std::vector<rigid::BodyState>& s, const std::vector<rigid::BodyAccelerations>& acc,
+    double h, StateUpdate update) const {
+    std::vector<rigid::BodyState> out(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i)
+        out[i] = update(s[i], acc[i], h, run_.bodies[i].body.constraints());
+    return out;
 }
 
 void DemSolver::checkLoads(const std::vector<FluidLoad>& fluid) const {
@@ -434,15 +433,8 @@ double DemSolver::subcycledStage(double t0, double dt, const std::vector<FluidLo
     std::vector<BodyForces> forces;
     dem::ContactResult contact;
     std::vector<rigid::BodyAccelerations> acc;
-    std::vector<rigid::BodyState> next;
-    try {
-        next = subcycle(states_, t0, dt, fluid, forces, contact, acc);
-    } catch (...) {
-        placeAll(states_);  // the particles go back to the last good state
-        placedOnPredicted_ = false;
-        throw;
-    }
-    states_ = std::move(next);
+    states_ =
+        placedBackIfThrows([&] { return subcycle(states_, t0, dt, fluid, forces, contact, acc); });
     placedOnPredicted_ = false;
     // The contacts are resolved by the sub-steps: the fluid's step is limited by the motion
     // (and TimeOut, DtMin) only.
@@ -468,12 +460,8 @@ double DemSolver::coupledPredict(double t0, double dt, const std::vector<FluidLo
         std::vector<BodyForces> forces;
         dem::ContactResult contact;
         std::vector<rigid::BodyAccelerations> acc;
-        try {
-            predicted_ = subcycle(states_, t0, 0.5 * dt, fluid, forces, contact, acc);
-        } catch (...) {
-            placeAll(states_);  // the particles go back to the last good state
-            throw;
-        }
+        predicted_ = placedBackIfThrows(
+            [&] { return subcycle(states_, t0, 0.5 * dt, fluid, forces, contact, acc); });
         placedOnPredicted_ = true;
         return kInfinity;
     }
@@ -485,12 +473,7 @@ double DemSolver::coupledPredict(double t0, double dt, const std::vector<FluidLo
         predicted_ = states_;
         return kInfinity;
     }
-    const auto accN = accelerations(states_, forcesN);
-    predicted_.resize(states_.size());
-    for (std::size_t i = 0; i < states_.size(); ++i) {
-        predicted_[i] =
-            rigid::predictState(states_[i], accN[i], dt, run_.bodies[i].body.constraints());
-    }
+    predicted_ = advanceAll(states_, accelerations(states_, forcesN), dt, rigid::predictState);
     checkState(predicted_, t0 + 0.5 * dt);
     placeAll(predicted_);
     placedOnPredicted_ = true;
@@ -508,25 +491,18 @@ double DemSolver::coupledCorrect(double t0, double dt, const std::vector<FluidLo
     dem::ContactResult resultC;
     std::vector<BodyForces> forcesC;
     std::vector<rigid::BodyAccelerations> accP(nb);
-    std::vector<rigid::BodyState> corrected = states_;
-    try {
+    states_ = placedBackIfThrows([&] {
         evaluate(predicted_, t0 + 0.5 * dt, dt, resultC, forcesC, paused ? nullptr : &states_,
                  &fluid);
         checkOverlap(resultC, t0 + 0.5 * dt, "corrector");
-        if (!paused) {
-            accP = accelerations(predicted_, forcesC);
-            for (std::size_t i = 0; i < nb; ++i) {
-                corrected[i] =
-                    rigid::correctState(states_[i], accP[i], dt, run_.bodies[i].body.constraints());
-            }
-            checkState(corrected, t0 + dt);
-        }
-    } catch (...) {
-        placeAll(states_);  // the particles go back to the last good state
-        placedOnPredicted_ = false;
-        throw;
-    }
-    states_ = std::move(corrected);
+        if (paused)
+            return states_;
+        accP = accelerations(predicted_, forcesC);
+        std::vector<rigid::BodyState> corrected =
+            advanceAll(states_, accP, dt, rigid::correctState);
+        checkState(corrected, t0 + dt);
+        return corrected;
+    });
     placeAll(states_);
     placedOnPredicted_ = false;
     const double contactLimit = std::min(scratch_.dtLimit, resultC.dtLimit);
@@ -546,11 +522,7 @@ double DemSolver::coupledAdvance(double t0, double dt, const std::vector<FluidLo
     std::vector<rigid::BodyAccelerations> accN(nb);
     if (t0 >= run_.options.ftPause.value) {
         accN = accelerations(states_, forcesN);
-        std::vector<rigid::BodyState> next(nb);
-        for (std::size_t i = 0; i < nb; ++i) {
-            next[i] =
-                rigid::correctState(states_[i], accN[i], dt, run_.bodies[i].body.constraints());
-        }
+        std::vector<rigid::BodyState> next = advanceAll(states_, accN, dt, rigid::correctState);
         checkState(next, t0 + dt);
         states_ = std::move(next);
         placeAll(states_);

@@ -184,6 +184,25 @@ class DemSolver {
     std::vector<rigid::BodyAccelerations> accelerations(
         const std::vector<rigid::BodyState>& states, const std::vector<BodyForces>& forces) const;
     void placeAll(const std::vector<rigid::BodyState>& states);
+    /// Every body advanced from s over h with accelerations acc by `update`
+    /// (rigid::predictState or rigid::correctState) under its motion constraints.
+    using StateUpdate = rigid::BodyState (*)(const rigid::BodyState&,
+                                             const rigid::BodyAccelerations&, double,
+                                             const rigid::MotionConstraints&);
+    std::vector<rigid::BodyState> advanceAll(const std::vector<rigid::BodyState>& s,
+                                             const std::vector<rigid::BodyAccelerations>& acc,
+                                             double h, StateUpdate update) const;
+    /// Returns f(); if it throws, the particles first go back to state n, the last good state.
+    template <class F>
+    auto placedBackIfThrows(F&& f) -> decltype(f()) {
+        try {
+            return f();
+        } catch (...) {
+            placeAll(states_);
+            placedOnPredicted_ = false;
+            throw;
+        }
+    }
     double limitedDt(double contactLimit, const std::vector<rigid::BodyState>& states,
                      const std::vector<rigid::BodyAccelerations>& acc);
     void checkState(const std::vector<rigid::BodyState>& states, double time) const;

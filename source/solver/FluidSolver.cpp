@@ -212,6 +212,13 @@ double FluidSolver::advanceBoundaries(BoundaryDriver::Stage stage, double t0, do
     return limit;
 }
 
+namespace {
+/// The shorter of two limits with what set it (a on a tie).
+sph::LimitedTimeStep tighter(const sph::LimitedTimeStep& a, const sph::LimitedTimeStep& b) {
+    return b.dt < a.dt ? b : a;
+}
+}  // namespace
+
 double FluidSolver::chooseDt(sph::LimitedTimeStep limited) {
     const RunOptions& ro = run_.options;
     if (ro.dtFixed.value > 0)
@@ -363,10 +370,8 @@ void FluidSolver::stepSymplectic(double stopTime) {
     time_ = endsOnStop ? stopTime : time_ + dt;
     ++steps_;
     lastDt_ = dt;
-    sph::LimitedTimeStep next = dtCorrector.dt < dtPredictor.dt ? dtCorrector : dtPredictor;
-    if (dtBoundaries < next.dt)
-        next = {dtBoundaries, sph::TimeStepLimit::Drivers};
-    nextDt_ = chooseDt(next);
+    nextDt_ = chooseDt(
+        tighter(tighter(dtPredictor, dtCorrector), {dtBoundaries, sph::TimeStepLimit::Drivers}));
     applyDampingZones(dt);  // after the step, as DualSPHysics (notes §6.1 step 4)
     excludeParticles({});
 }
@@ -383,10 +388,8 @@ void FluidSolver::stepVerlet(double stopTime) {
     // of the two leapfrog chains.
     // The drivers' limit is the previous step's: Verlet's dt comes from this evaluation, and
     // the drivers move their particles with it.
-    sph::LimitedTimeStep limited = evaluate();
-    if (boundaryDtLimit_ < limited.dt)
-        limited = {boundaryDtLimit_, sph::TimeStepLimit::Drivers};
-    const double dtVariable = chooseDt(limited);
+    const double dtVariable =
+        chooseDt(tighter(evaluate(), {boundaryDtLimit_, sph::TimeStepLimit::Drivers}));
     bool endsOnStop = false;
     const double dt = shortened(dtVariable, stopTime, endsOnStop);
     boundaryDtLimit_ = advanceBoundaries(BoundaryDriver::Stage::Verlet, time_, dt);
